@@ -1,0 +1,25 @@
+# The README's two commands: `make reproduce` (the paper's study) and `make test`.
+# Every target first runs scripts/setup.sh, which installs only what is missing.
+CONFIG ?= config/paper.yaml
+CORES ?= all
+VENV := .venv
+
+.PHONY: setup reproduce test lint dry-run clean
+
+setup:
+	@bash scripts/setup.sh
+
+reproduce: setup
+	$(VENV)/bin/snakemake --cores $(CORES) --configfile $(CONFIG)
+
+dry-run: setup
+	$(VENV)/bin/snakemake --dry-run --configfile $(CONFIG)
+
+test: setup
+	$(VENV)/bin/python -m pytest $(PYTEST_ARGS)
+
+lint: setup
+	$(VENV)/bin/snakemake --lint --configfile $(CONFIG)
+
+clean:
+	rm -rf results .snakemake

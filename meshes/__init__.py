@@ -1,0 +1,1 @@
+"""Tool geometry: parametric cultivator sweeps and CAD import (issue 4)."""

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Idempotent setup used by every Makefile target: the Debian engines, then the virtual environment.
+# Fast when nothing is missing: two `command -v` checks and one hash comparison.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+DEBIAN_PACKAGES=(yade liggghts)
+missing=()
+command -v yade >/dev/null 2>&1 || missing+=(yade)
+command -v liggghts >/dev/null 2>&1 || missing+=(liggghts)
+command -v mpirun >/dev/null 2>&1 || missing+=(liggghts)
+
+apt_install() {
+  if [ "$(id -u)" -eq 0 ]; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@"
+  elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+    sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@"
+  else
+    echo "setup: cannot install Debian packages ($*): not root and no password-less sudo." >&2
+    echo "setup: install them yourself: sudo apt-get install $*" >&2
+    return 1
+  fi
+}
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing Debian packages: ${DEBIAN_PACKAGES[*]} (about 3 minutes on a fresh machine)"
+  apt_install "${DEBIAN_PACKAGES[@]}"
+fi
+
+PYTHON=${PYTHON:-python3}
+lock_hash=$(sha256sum requirements.lock | cut -d' ' -f1)
+if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.lock-sha256 2>/dev/null)" != "$lock_hash" ]; then
+  echo "setup: creating .venv from requirements.lock"
+  rm -rf .venv
+  if ! "$PYTHON" -m venv .venv 2>/dev/null; then
+    # Debian's python3 ships without ensurepip until python3-venv is installed.
+    rm -rf .venv
+    apt_install python3-venv
+    "$PYTHON" -m venv .venv
+  fi
+  # Some machines list local package folders that do not exist; pip warns once per package.
+  .venv/bin/pip install -q --disable-pip-version-check -r requirements.lock \
+    2> >(grep -v "^WARNING: Location 'file:" >&2)
+  echo "$lock_hash" > .venv/.lock-sha256
+fi
