@@ -1,0 +1,1 @@
+"""Rendering engine inputs from templates and running YADE and LIGGGHTS as subprocesses."""

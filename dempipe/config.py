@@ -1,0 +1,188 @@
+"""Load and validate a workflow config against ``config/schema.yaml``.
+
+Validation is the only gate between a user's YAML and the engine inputs: what passes is plain
+numbers, integers, lists of them and names from an enum, so nothing a user writes can become a
+line of a LIGGGHTS deck or code in a YADE script.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+
+SCHEMA_PATH = Path(__file__).resolve().parent.parent / "config" / "schema.yaml"
+NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
+
+
+class ConfigError(ValueError):
+    """A config that cannot be used; the message names every offending key."""
+
+
+def load_schema() -> dict:
+    with open(SCHEMA_PATH, encoding="utf-8") as fh:
+        schema = yaml.safe_load(fh)
+    jsonschema.Draft202012Validator.check_schema(schema)
+    return schema
+
+
+def read_yaml(path: str | Path) -> Any:
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return yaml.safe_load(fh)
+    except FileNotFoundError:
+        raise ConfigError(f"config file {path} does not exist") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"config file {path} is not valid YAML: {exc}") from None
+
+
+def load_config(path: str | Path) -> dict:
+    """Read ``path`` and return the validated config with defaults filled in."""
+    config_name(path)
+    return validate_config(read_yaml(path), source=str(path))
+
+
+def config_name(path: str | Path) -> str:
+    """The results folder name of a config: its file stem, checked to be a safe name."""
+    stem = Path(path).stem
+    if not NAME_PATTERN.match(stem):
+        raise ConfigError(
+            f"config file name {stem!r} cannot name a results folder: "
+            "allowed are letters, digits, '_' and '-', starting with a letter or digit"
+        )
+    return stem
+
+
+def validate_config(raw: Any, *, source: str = "config") -> dict:
+    """Validate a parsed config; return a deep copy with schema defaults inserted."""
+    schema = load_schema()
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{source}: the top level must be a mapping of keys, got {_show(raw)}")
+    problems = [_describe(err) for err in _schema_errors(schema, raw)]
+    problems += _non_finite(raw)
+    if not problems:
+        config = _with_defaults(schema, copy.deepcopy(raw))
+        problems = _cross_checks(config)
+    if problems:
+        listing = "\n  - ".join(problems)
+        raise ConfigError(f"{source} is invalid:\n  - {listing}")
+    return config
+
+
+def _schema_errors(schema: dict, raw: dict) -> list[jsonschema.ValidationError]:
+    validator = jsonschema.Draft202012Validator(schema)
+    return sorted(validator.iter_errors(raw), key=lambda e: [str(p) for p in e.absolute_path])
+
+
+def _key(path) -> str:
+    parts = [f"[{p}]" if isinstance(p, int) else f".{p}" for p in path]
+    return "".join(parts).lstrip(".") or "(top level)"
+
+
+def _show(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def _allowed(schema: dict) -> str:
+    """A short human description of what a schema node accepts."""
+    if "enum" in schema:
+        return "one of " + ", ".join(map(repr, schema["enum"]))
+    kind = schema.get("type", "value")
+    if kind == "object":
+        keys = ", ".join(sorted(schema.get("properties", {})))
+        return f"a mapping with keys {keys}"
+    if kind == "array":
+        item = _allowed(schema.get("items", {}))
+        return f"a list of {schema.get('minItems', 0)} to {schema.get('maxItems', 'any')} items, each {item}"
+    low = schema.get("minimum", schema.get("exclusiveMinimum"))
+    high = schema.get("maximum", schema.get("exclusiveMaximum"))
+    left = "(" if "exclusiveMinimum" in schema else "["
+    right = ")" if "exclusiveMaximum" in schema else "]"
+    bounds = f" in {left}{low}, {high}{right}" if low is not None or high is not None else ""
+    return f"{'an' if kind == 'integer' else 'a'} {kind}{bounds}"
+
+
+def _describe(err: jsonschema.ValidationError) -> str:
+    path = list(err.absolute_path)
+    if err.validator == "additionalProperties":
+        extra = sorted(set(err.instance) - set(err.schema.get("properties", {})))
+        where = _key(path)
+        return (f"{where}: unknown key(s) {', '.join(map(repr, extra))}; "
+                f"allowed keys: {', '.join(sorted(err.schema.get('properties', {})))}")
+    if err.validator == "required":
+        missing = err.message.split("'")[1]
+        return f"{_key(path + [missing])}: required key is missing"
+    hint = ""
+    if isinstance(err.instance, str) and _looks_numeric(err.instance):
+        hint = " (YAML reads a number such as 1e6 without a dot as text: write 1.0e+6)"
+    return (f"{_key(path)}: value {_show(err.instance)} is not allowed; "
+            f"allowed: {_allowed(err.schema)}{hint}")
+
+
+def _looks_numeric(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _non_finite(node: Any, path: tuple = ()) -> list[str]:
+    """JSON-schema bounds do not reject NaN (every comparison is false), so check it here."""
+    if isinstance(node, dict):
+        return [p for k, v in node.items() for p in _non_finite(v, path + (k,))]
+    if isinstance(node, list):
+        return [p for i, v in enumerate(node) for p in _non_finite(v, path + (i,))]
+    if isinstance(node, float) and not math.isfinite(node):
+        return [f"{_key(path)}: value {node!r} is not allowed; allowed: a finite number"]
+    return []
+
+
+def _with_defaults(schema: dict, node: dict) -> dict:
+    for key, sub in schema.get("properties", {}).items():
+        if key not in node and "default" in sub:
+            node[key] = copy.deepcopy(sub["default"])
+        if isinstance(node.get(key), dict):
+            _with_defaults(sub, node[key])
+    return node
+
+
+def _cross_checks(config: dict) -> list[str]:
+    """Rules that involve more than one key."""
+    problems = []
+    p, b, t = config["particles"], config["bin"], config["triaxial"]
+    if p["radius_max_m"] < p["radius_min_m"]:
+        problems.append(f"particles.radius_max_m: value {p['radius_max_m']} is below "
+                        f"particles.radius_min_m = {p['radius_min_m']}; allowed: >= radius_min_m")
+    if b["soil_depth_m"] > b["height_m"]:
+        problems.append(f"bin.soil_depth_m: value {b['soil_depth_m']} exceeds bin.height_m = "
+                        f"{b['height_m']}; allowed: <= height_m")
+    diameter = 2 * p["radius_max_m"]
+    for key in ("length_m", "width_m", "soil_depth_m"):
+        if b[key] < 4 * diameter:
+            problems.append(f"bin.{key}: value {b[key]} is under four of the largest particle "
+                            f"diameters ({4 * diameter:.4g} m); allowed: >= {4 * diameter:.4g}")
+    pressures = t["confining_pressures_pa"]
+    if any(b_ <= a for a, b_ in zip(pressures, pressures[1:])):
+        problems.append(f"triaxial.confining_pressures_pa: value {pressures} is not allowed; "
+                        "allowed: strictly increasing pressures")
+    inertial = inertial_number(t["strain_rate_1_s"], p["radius_min_m"] + p["radius_max_m"],
+                               p["density_kg_m3"], min(pressures))
+    if inertial > t["max_inertial_number"]:
+        problems.append(
+            f"triaxial.strain_rate_1_s: value {t['strain_rate_1_s']} gives inertial number "
+            f"{inertial:.3g} at the lowest confining pressure, above triaxial.max_inertial_number "
+            f"= {t['max_inertial_number']}; allowed: a rate up to "
+            f"{t['strain_rate_1_s'] * t['max_inertial_number'] / inertial:.3g} 1/s")
+    return problems
+
+
+def inertial_number(strain_rate: float, diameter: float, density: float, pressure: float) -> float:
+    """I = rate * d * sqrt(rho / p): below about 1e-3 a granular test is quasi-static."""
+    return strain_rate * diameter * math.sqrt(density / pressure)
