@@ -1,0 +1,64 @@
+"""Translate the paper's PFC3D contact parameters into what each engine takes.
+
+PFC3D's linear model gives a normal and a shear stiffness per contact (N/m), a friction
+coefficient, local (Cundall) damping on each ball and viscous dashpots at each contact as
+fractions of critical damping. The engines parameterise the same physics differently:
+
+* YADE's FrictMat and CohFrictMat take a Young's modulus per material and build
+  kn = 2 E R1 R2 / (R1 + R2) for a contact; ``poisson`` there is the ratio ks / kn. One
+  modulus cannot give one kn for every pair of a polydisperse packing, so E is chosen to give
+  the PFC3D kn for a pair of mean-radius spheres (E = kn / r_mean); pairs of small spheres are
+  softer, pairs of large ones stiffer, by up to the radius ratio.
+* LIGGGHTS's hooke/stiffness model takes kn and kt directly, and a normal damping coefficient
+  that it multiplies by the pair's effective mass (absolute_damping off): for a damping ratio
+  zeta, gamma = 2 zeta sqrt(kn / m_eff), evaluated for a pair of mean-mass spheres.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def radius_classes(radius_min: float, radius_max: float, classes: int) -> list[float]:
+    """Radii of the discrete size classes, evenly spaced from the smallest to the largest."""
+    if classes == 1:
+        return [0.5 * (radius_min + radius_max)]
+    return [float(r) for r in np.linspace(radius_min, radius_max, classes)]
+
+
+def mean_radius(radius_min: float, radius_max: float, classes: int) -> float:
+    return float(np.mean(radius_classes(radius_min, radius_max, classes)))
+
+
+def sphere_mass(radius: float, density: float) -> float:
+    return density * 4.0 / 3.0 * math.pi * radius**3
+
+
+def yade_young_modulus(normal_stiffness: float, r_mean: float) -> float:
+    """E such that 2 E R1 R2 / (R1 + R2) equals ``normal_stiffness`` for R1 = R2 = r_mean."""
+    return normal_stiffness / r_mean
+
+
+def yade_poisson(normal_stiffness: float, shear_stiffness: float) -> float:
+    """YADE's ``poisson`` on FrictMat is the ks / kn ratio, not Poisson's ratio."""
+    return shear_stiffness / normal_stiffness
+
+
+def liggghts_damping(damping_ratio: float, stiffness: float, mass: float) -> float:
+    """Mass-scaled dashpot coefficient (1/s) of a pair of spheres of ``mass`` each."""
+    effective_mass = mass / 2.0
+    return 2.0 * damping_ratio * math.sqrt(stiffness / effective_mass)
+
+
+def restitution_from_damping(damping_ratio: float) -> float:
+    """Coefficient of restitution of a linear spring-dashpot contact with this damping ratio."""
+    if damping_ratio >= 1.0:
+        return 0.0
+    return math.exp(-math.pi * damping_ratio / math.sqrt(1.0 - damping_ratio**2))
+
+
+def contact_time(stiffness: float, mass: float) -> float:
+    """Duration of a linear contact between two spheres of ``mass`` (undamped half period)."""
+    return math.pi * math.sqrt(mass / 2.0 / stiffness)

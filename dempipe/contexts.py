@@ -1,0 +1,89 @@
+"""The numbers each template receives, derived from a validated config.
+
+One function per template; each takes plain config sections and returns a flat dict of
+numbers and fixed file names, which is also what the provenance record stores as the run's
+parameters.
+"""
+
+from __future__ import annotations
+
+from dempipe import contact
+
+
+def liggghts_seeds(seed: int, count: int) -> list[int]:
+    """``count`` distinct primes above 10000 (LIGGGHTS insists on both), fixed by ``seed``."""
+    primes, candidate = [], 10007 + 7919 * seed
+    while len(primes) < count:
+        if all(candidate % d for d in range(2, int(candidate**0.5) + 1)):
+            primes.append(candidate)
+        candidate += 2 if candidate % 2 else 1
+    return primes
+
+
+def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_cfg: dict,
+                 fill: dict) -> dict:
+    """Context of ``liggghts/fill.in.j2``: random insertion into the bin, then settling."""
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    r_mean = sum(radii) / len(radii)
+    mass = contact.sphere_mass(r_mean, particles["density_kg_m3"])
+    kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
+    # Insert the solid volume a bed of the target bulk density would hold, as a loose cloud
+    # in a column tall enough for it; the column may rise above the bin walls.
+    target_fraction = min(soil["bulk_density_kg_m3"] / particles["density_kg_m3"], 0.64)
+    column = bin_cfg["soil_depth_m"] * target_fraction / fill["insertion_volume_fraction"]
+    r_max = particles["radius_max_m"]
+    steps_per_check = max(1, round(fill["check_interval_s"] / fill["timestep_s"]))
+    checks = max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"]))
+    seeds = liggghts_seeds(seed, len(radii) + 2)
+    return {
+        "length": bin_cfg["length_m"],
+        "width": bin_cfg["width_m"],
+        "box_height": max(bin_cfg["height_m"], column + 2 * r_max),
+        "insert_zlo": r_max,
+        "insert_zhi": column + r_max,
+        "wall_margin": r_max,
+        "radii": radii,
+        "mass_fraction": 1.0 / len(radii),
+        "density": particles["density_kg_m3"],
+        "kn": kn,
+        "kt": ks,
+        "gamman": contact.liggghts_damping(contact_cfg["viscous_damping_normal"], kn, mass),
+        "gammat": contact.liggghts_damping(contact_cfg["viscous_damping_shear"], ks, mass),
+        "friction": contact_cfg["friction"],
+        # check/timestep/gran needs a modulus even for a stiffness model; it only reports.
+        "young_equivalent": contact.yade_young_modulus(kn, r_mean),
+        "poisson_equivalent": 0.3,
+        "timestep": fill["timestep_s"],
+        "insertion_fraction": fill["insertion_volume_fraction"],
+        "ke_threshold": fill["settle_kinetic_energy_j"],
+        "steps_per_check": steps_per_check,
+        "max_checks": checks,
+        "skin": 0.2 * particles["radius_min_m"],
+        "seeds": seeds,
+        "particles_file": "particles.txt",
+        "restart_file": "settled.restart",
+    }
+
+
+def triaxial_context(seed: int, particles: dict, contact_cfg: dict, triaxial: dict,
+                     confining_pressure_pa: float) -> dict:
+    """Context of ``yade/triaxial.py.j2``: consolidation at sigma3, then axial loading."""
+    r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
+                                 particles["size_classes"])
+    kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
+    return {
+        "seed": seed,
+        "particles": triaxial["specimen_particles"],
+        "radius_min": particles["radius_min_m"],
+        "radius_max": particles["radius_max_m"],
+        "density": particles["density_kg_m3"],
+        "young": contact.yade_young_modulus(kn, r_mean),
+        "poisson": contact.yade_poisson(kn, ks),
+        "friction": contact_cfg["friction"],
+        "local_damping": contact_cfg["local_damping"],
+        "sigma3": confining_pressure_pa,
+        "strain_rate": triaxial["strain_rate_1_s"],
+        "max_strain": triaxial["max_axial_strain"],
+        "curve_file": "curve.csv",
+    }

@@ -1,0 +1,17 @@
+"""One way to name outputs by the parameters that make them (Snakemake Paramspace style)."""
+
+from __future__ import annotations
+
+
+def format_value(value) -> str:
+    """Shortest exact text of a number: 10000.0 -> '10000', 0.025 -> '0.025'."""
+    if isinstance(value, bool):
+        raise TypeError("booleans do not name outputs")
+    if isinstance(value, int):
+        return str(value)
+    return format(float(value), ".12g")
+
+
+def run_name(**params) -> str:
+    """``run_name(sigma3_pa=1e4)`` -> ``'sigma3_pa~10000'``; several parameters nest as folders."""
+    return "/".join(f"{key}~{format_value(value)}" for key, value in params.items())
