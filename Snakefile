@@ -1,0 +1,17 @@
+# DEM soil-tillage workflow: config -> rendered engine inputs -> engine runs -> tables -> summary.
+# Run: .venv/bin/snakemake --cores all --configfile config/quick.yaml   (default: config/paper.yaml)
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+include: "workflows/common.smk"
+include: "workflows/soil_bin.smk"
+include: "workflows/triaxial.smk"
+include: "workflows/summary.smk"
+
+
+rule all:
+    input:
+        final_outputs(),
+    default_target: True

@@ -1,0 +1,1 @@
+"""Tables and summaries made from engine outputs: soil-bin packing, run summaries."""

@@ -1,0 +1,115 @@
+"""Bulk density and porosity of a settled bed, from a LIGGGHTS particle dump.
+
+The bed height is what a ruler laid on the surface would read: the bin floor is cut into
+square columns one largest-particle diameter wide and the highest particle top in each column
+is averaged. Bulk density is then the total particle mass over bin area times that height.
+The solid-fraction profile uses the exact volume of each sphere between two horizontal planes,
+so it has no binning error from spheres that straddle a slice.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from dempipe.atomic import write_csv, write_json
+
+DUMP_COLUMNS = ("id", "type", "x", "y", "z", "radius", "mass")
+
+
+class DumpError(ValueError):
+    """A particle dump that cannot be read."""
+
+
+def read_dump(path: str | Path) -> pd.DataFrame:
+    with open(path, encoding="utf-8") as fh:
+        return parse_dump(fh.read(), source=str(path))
+
+
+def parse_dump(text: str, *, source: str = "dump") -> pd.DataFrame:
+    """Parse one snapshot of a LIGGGHTS ``dump custom`` text file."""
+    lines = text.splitlines()
+    try:
+        header = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+        count = int(lines[lines.index("ITEM: NUMBER OF ATOMS") + 1])
+    except (StopIteration, ValueError, IndexError):
+        raise DumpError(f"{source}: not a LIGGGHTS custom dump (no ATOMS section)") from None
+    columns = lines[header].split()[2:]
+    missing = [c for c in DUMP_COLUMNS if c not in columns]
+    if missing:
+        raise DumpError(f"{source}: columns {missing} missing from the dump")
+    body = "\n".join(lines[header + 1: header + 1 + count])
+    frame = pd.read_csv(io.StringIO(body), sep=r"\s+", names=columns, header=None)
+    if len(frame) != count:
+        raise DumpError(f"{source}: header says {count} particles, found {len(frame)}")
+    return frame[list(DUMP_COLUMNS)]
+
+
+def bed_height(x, y, top, length: float, width: float, cell: float) -> float:
+    """Mean over surface columns of the highest particle top (z + r) in each column."""
+    nx, ny = max(1, int(length // cell)), max(1, int(width // cell))
+    ix = np.clip((np.asarray(x) / length * nx).astype(int), 0, nx - 1)
+    iy = np.clip((np.asarray(y) / width * ny).astype(int), 0, ny - 1)
+    highest = np.full(nx * ny, np.nan)
+    np.fmax.at(highest, ix * ny + iy, np.asarray(top))
+    return float(np.nanmean(highest))
+
+
+def slab_volume(z, radius, z0: float, z1: float) -> np.ndarray:
+    """Volume of each sphere (centre height z) lying between the planes z0 < z1."""
+    z, radius = np.asarray(z, float), np.asarray(radius, float)
+    lo = np.clip(z0 - z, -radius, radius)
+    hi = np.clip(z1 - z, -radius, radius)
+    # integral of pi (r^2 - s^2) ds from lo to hi
+    return math.pi * (radius**2 * (hi - lo) - (hi**3 - lo**3) / 3.0)
+
+
+def solid_fraction_profile(frame: pd.DataFrame, length: float, width: float,
+                           slice_height: float) -> pd.DataFrame:
+    top = float((frame.z + frame.radius).max())
+    edges = np.arange(0.0, top + slice_height, slice_height)
+    fractions = [slab_volume(frame.z, frame.radius, a, b).sum() / (length * width * (b - a))
+                 for a, b in zip(edges[:-1], edges[1:])]
+    return pd.DataFrame({"z_m": 0.5 * (edges[:-1] + edges[1:]), "solid_fraction": fractions})
+
+
+def packing_summary(frame: pd.DataFrame, length: float, width: float,
+                    target_bulk_density: float) -> dict:
+    """Particles, bed height, bulk density, packing fraction, porosity and void ratio."""
+    if frame.empty:
+        raise DumpError("the bed holds no particles")
+    cell = 2.0 * float(frame.radius.max())
+    height = bed_height(frame.x, frame.y, frame.z + frame.radius, length, width, cell)
+    volume = length * width * height
+    solid = float((4.0 / 3.0 * math.pi * frame.radius**3).sum())
+    fraction = solid / volume
+    bulk = float(frame.mass.sum()) / volume
+    # Core: one largest diameter away from the floor and the surface, free of both walls' effect.
+    core = slab_volume(frame.z, frame.radius, cell, height - cell).sum()
+    core_fraction = (float(core / (length * width * (height - 2 * cell)))
+                     if height > 3 * cell else None)
+    return {
+        "particles": int(len(frame)),
+        "bed_height_m": height,
+        "bulk_density_kg_m3": bulk,
+        "target_bulk_density_kg_m3": target_bulk_density,
+        "bulk_density_error": bulk / target_bulk_density - 1.0,
+        "packing_fraction": fraction,
+        "core_packing_fraction": core_fraction,
+        "porosity": 1.0 - fraction,
+        "void_ratio": (1.0 - fraction) / fraction,
+    }
+
+
+def tabulate_bed(particles_path, summary_path, profile_path, *, length: float, width: float,
+                 target_bulk_density: float, slice_height: float) -> dict:
+    """Read a settled bed's dump; write its packing summary (JSON) and solid-fraction profile."""
+    frame = read_dump(particles_path)
+    summary = packing_summary(frame, length, width, target_bulk_density)
+    write_csv(profile_path, solid_fraction_profile(frame, length, width, slice_height))
+    write_json(summary_path, summary)
+    return summary

@@ -1,0 +1,59 @@
+"""Summaries of one triaxial run's stress-strain table (written by templates/yade/triaxial.py.j2)."""
+
+from __future__ import annotations
+
+import json
+
+import pandas as pd
+
+from dempipe.atomic import write_csv, write_json
+
+CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
+                 "porosity", "unbalanced_force")
+
+
+def read_curve(path) -> pd.DataFrame:
+    curve = pd.read_csv(path)
+    missing = [c for c in CURVE_COLUMNS if c not in curve.columns]
+    if missing or curve.empty:
+        raise ValueError(f"{path}: not a triaxial curve (missing columns {missing} or no rows)")
+    return curve
+
+
+def summarise_curve(curve: pd.DataFrame, residual_fraction: float = 0.1) -> dict:
+    """Peak sigma1 and its strain; residual strength as the mean over the last strain fraction."""
+    peak = curve.sigma1_pa.idxmax()
+    last = curve.axial_strain >= curve.axial_strain.max() * (1 - residual_fraction)
+    return {
+        "sigma3_pa": float(curve.sigma3_pa.mean()),
+        "peak_sigma1_pa": float(curve.sigma1_pa[peak]),
+        "peak_axial_strain": float(curve.axial_strain[peak]),
+        "peak_deviator_pa": float(curve.deviator_pa[peak]),
+        "residual_sigma1_pa": float(curve.sigma1_pa[last].mean()),
+        "max_axial_strain": float(curve.axial_strain.max()),
+        "final_volumetric_strain": float(curve.volumetric_strain.iloc[-1]),
+    }
+
+
+def write_run_summary(curve_path, provenance_path, summary_path) -> dict:
+    """Summary of one run: strength figures from its curve plus what the engine reported."""
+    with open(provenance_path, encoding="utf-8") as fh:
+        provenance = json.load(fh)
+    summary = summarise_curve(read_curve(curve_path))
+    summary["confining_pressure_pa"] = provenance["parameters"]["sigma3"]
+    summary["inertial_number"] = provenance["reported"]["inertial_number"]
+    summary["porosity_consolidated"] = provenance["reported"]["porosity_consolidated"]
+    summary["particles"] = provenance["particles"]
+    write_json(summary_path, summary)
+    return summary
+
+
+def tabulate_runs(summary_paths, table_path) -> pd.DataFrame:
+    """One row per confining pressure, sorted by it."""
+    rows = []
+    for path in summary_paths:
+        with open(path, encoding="utf-8") as fh:
+            rows.append(json.load(fh))
+    table = pd.DataFrame(rows).sort_values("confining_pressure_pa", ignore_index=True)
+    write_csv(table_path, table)
+    return table

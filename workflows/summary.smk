@@ -1,0 +1,21 @@
+# The run's machine-readable summary, gathered from the tables and provenance records.
+from analysis.summary import write_summary
+
+
+rule summary:
+    input:
+        unpack(summary_inputs),
+    output:
+        summary=f"{OUT}/summary.json",
+    params:
+        config_name=config_name(CONFIG_FILE),
+    log:
+        f"{OUT}/logs/summary.log",
+    run:
+        write_summary(
+            output.summary,
+            config_name=params.config_name,
+            packing_path=input.packing,
+            strength_path=input.strength,
+            provenance_paths={k: input[k] for k in summary_provenance(wildcards)},
+        )
