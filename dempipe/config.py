@@ -8,6 +8,7 @@ line of a LIGGGHTS deck or code in a YADE script.
 from __future__ import annotations
 
 import copy
+import functools
 import math
 import re
 from pathlib import Path
@@ -24,7 +25,9 @@ class ConfigError(ValueError):
     """A config that cannot be used; the message names every offending key."""
 
 
+@functools.cache
 def load_schema() -> dict:
+    """The schema, read and checked once per process (treat it as read-only)."""
     with open(SCHEMA_PATH, encoding="utf-8") as fh:
         schema = yaml.safe_load(fh)
     jsonschema.Draft202012Validator.check_schema(schema)

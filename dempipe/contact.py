@@ -50,15 +50,3 @@ def liggghts_damping(damping_ratio: float, stiffness: float, mass: float) -> flo
     """Mass-scaled dashpot coefficient (1/s) of a pair of spheres of ``mass`` each."""
     effective_mass = mass / 2.0
     return 2.0 * damping_ratio * math.sqrt(stiffness / effective_mass)
-
-
-def restitution_from_damping(damping_ratio: float) -> float:
-    """Coefficient of restitution of a linear spring-dashpot contact with this damping ratio."""
-    if damping_ratio >= 1.0:
-        return 0.0
-    return math.exp(-math.pi * damping_ratio / math.sqrt(1.0 - damping_ratio**2))
-
-
-def contact_time(stiffness: float, mass: float) -> float:
-    """Duration of a linear contact between two spheres of ``mass`` (undamped half period)."""
-    return math.pi * math.sqrt(mass / 2.0 / stiffness)

@@ -25,7 +25,8 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_
     """Context of ``liggghts/fill.in.j2``: random insertion into the bin, then settling."""
     radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
                                    particles["size_classes"])
-    r_mean = sum(radii) / len(radii)
+    r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
+                                 particles["size_classes"])
     mass = contact.sphere_mass(r_mean, particles["density_kg_m3"])
     kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
     # Insert the solid volume a bed of the target bulk density would hold, as a loose cloud

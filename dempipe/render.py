@@ -28,6 +28,8 @@ class RenderError(ValueError):
 
 def _finalize(value):
     """Format one ``{{ expression }}``; refuse anything that is not a number or safe token."""
+    if isinstance(value, jinja2.Undefined):
+        str(value)  # StrictUndefined raises UndefinedError naming the missing variable
     if isinstance(value, bool):
         raise RenderError(f"boolean {value!r} in a template: pass 0 or 1")
     if isinstance(value, numbers.Integral):

@@ -264,7 +264,7 @@ def _judge(spec, returncode, watcher, stage, outputs, log_path, time_limit_s) ->
     if returncode is None:
         fail(f"killed at the time limit of {time_limit_s:g} s")
     if returncode != 0:
-        fail(f"exit code {returncode}")
+        fail(f"exit code {returncode}" + (f": {watcher.failures[0]}" if watcher.failures else ""))
     if watcher.failures:
         fail(f"error reported in the log: {watcher.failures[0]}")
     if watcher.nan_lines:

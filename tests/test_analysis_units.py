@@ -1,0 +1,88 @@
+"""Pure functions: sphere-slab volumes, dump parsing, bed height, contact mapping, naming.
+
+Inputs here are synthetic geometry built in the test (a lattice, single spheres), not engine
+results.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from analysis.packing import DumpError, bed_height, packing_summary, parse_dump, slab_volume
+from dempipe import contact
+from dempipe.naming import format_value, run_name
+
+
+def test_slab_volume_exact_for_whole_half_and_outside():
+    whole = 4 / 3 * math.pi * 0.5**3
+    assert slab_volume([0.0], [0.5], -1, 1)[0] == pytest.approx(whole)
+    assert slab_volume([0.0], [0.5], 0, 1)[0] == pytest.approx(whole / 2)
+    assert slab_volume([0.0], [0.5], 2, 3)[0] == 0
+    # a cap of height h: pi h^2 (3r - h) / 3
+    h = 0.2
+    assert slab_volume([0.0], [0.5], 0.5 - h, 5)[0] == pytest.approx(math.pi * h**2 * (1.5 - h) / 3)
+
+
+def synthetic_lattice_dump(n=4, r=0.5):
+    """Synthetic: a simple-cubic stack of n^3 touching spheres (solid fraction pi/6)."""
+    rows = [f"{i} 1 {r + 2 * r * a} {r + 2 * r * b} {r + 2 * r * c} {r} {4 / 3 * math.pi * r**3}"
+            for i, (a, b, c) in enumerate(np.ndindex(n, n, n), start=1)]
+    header = ["ITEM: TIMESTEP", "0", "ITEM: NUMBER OF ATOMS", str(len(rows)),
+              "ITEM: BOX BOUNDS ff ff ff", "0 4", "0 4", "0 8", "ITEM: ATOMS id type x y z radius mass"]
+    return "\n".join(header + rows) + "\n"
+
+
+def test_lattice_packing_is_pi_over_six():
+    frame = parse_dump(synthetic_lattice_dump())
+    summary = packing_summary(frame, 4.0, 4.0, target_bulk_density=1.0)
+    assert summary["bed_height_m"] == pytest.approx(4.0)
+    assert summary["packing_fraction"] == pytest.approx(math.pi / 6)
+    assert summary["core_packing_fraction"] == pytest.approx(math.pi / 6)
+    assert summary["porosity"] == pytest.approx(1 - math.pi / 6)
+    assert summary["bulk_density_kg_m3"] == pytest.approx(math.pi / 6)
+
+
+def test_bed_height_averages_column_tops():
+    # two columns, tops at 1 and 3
+    assert bed_height([0.5, 1.5], [0.5, 0.5], [1.0, 3.0], 2.0, 1.0, 1.0) == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("hello\n", "no ATOMS section"),
+    ("ITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z\n1 0 0 0\n", "missing from the dump"),
+    ("ITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id type x y z radius mass\n1 1 0 0 0 1 1\n",
+     "header says 2 particles, found 1"),
+])
+def test_bad_dumps(text, message):
+    with pytest.raises(DumpError, match=message):
+        parse_dump(text)
+
+
+def test_yade_modulus_reproduces_pfc_stiffness_for_mean_pair():
+    r = 0.031
+    young = contact.yade_young_modulus(1e6, r)
+    assert 2 * young * r * r / (r + r) == pytest.approx(1e6)
+    assert contact.yade_poisson(1e6, 1e3) == pytest.approx(1e-3)
+
+
+def test_liggghts_damping_gives_the_requested_damping_ratio():
+    mass, kn, zeta = 0.4, 1e6, 0.2
+    gamma = contact.liggghts_damping(zeta, kn, mass)
+    effective = mass / 2
+    assert gamma * effective / (2 * math.sqrt(kn * effective)) == pytest.approx(zeta)
+
+
+def test_radius_classes_span_the_range():
+    assert contact.radius_classes(0.02, 0.04, 3) == pytest.approx([0.02, 0.03, 0.04])
+    assert contact.radius_classes(0.02, 0.04, 1) == pytest.approx([0.03])
+
+
+def test_names_are_exact_and_nested():
+    assert format_value(10000.0) == "10000" and format_value(0.025) == "0.025"
+    assert format_value(3) == "3"
+    assert run_name(rake_deg=15, speed_m_s=3.5) == "rake_deg~15/speed_m_s~3.5"
+    with pytest.raises(TypeError):
+        format_value(True)

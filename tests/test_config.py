@@ -1,0 +1,198 @@
+"""Config validation: every bad input is refused with a message naming key, value and rule."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import yaml
+
+from dempipe.config import ConfigError, config_name, load_config, load_schema, validate_config
+from tests.conftest import ROOT
+
+INJECTIONS = [
+    "3.0\nshell rm -rf /",
+    "__import__('os').system('touch /tmp/pwned')",
+    "1; run 1000",
+    "${x}",
+]
+
+
+def leaves(node, path=()):
+    """Every (path, value) of a parsed config, down to list items."""
+    if isinstance(node, dict):
+        for key, value in node.items():
+            yield from leaves(value, path + (key,))
+    elif isinstance(node, list):
+        for i, value in enumerate(node):
+            yield from leaves(value, path + (i,))
+    else:
+        yield path, node
+
+
+def set_at(config, path, value):
+    node = config
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = value
+
+
+def dotted(path):
+    return "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in path).lstrip(".")
+
+
+@pytest.mark.parametrize("name", ["paper", "quick"])
+def test_shipped_configs_are_valid(name):
+    config = load_config(ROOT / "config" / f"{name}.yaml")
+    assert config["triaxial"]["max_inertial_number"] == 1.0e-3  # default filled in
+
+
+def test_paper_config_holds_table3_values():
+    config = load_config(ROOT / "config" / "paper.yaml")
+    assert config["particles"]["radius_min_m"] == 0.02344
+    assert config["particles"]["radius_max_m"] == 0.03907
+    assert config["contact"]["normal_stiffness_n_m"] == 1.0e6
+    assert config["contact"]["shear_stiffness_n_m"] == 1.0e3
+    assert config["contact"]["friction"] == 0.3
+    assert config["contact"]["tool_friction"] == 0.6
+    assert config["soil"]["bulk_density_kg_m3"] == 1850
+    assert config["fill"]["timestep_s"] == 4.0e-5
+    assert (config["bin"]["length_m"], config["bin"]["width_m"], config["bin"]["height_m"]) == (2, 1, 0.8)
+
+
+def test_every_field_refuses_injected_text(paper_raw):
+    """No key accepts free text: each one, given a deck line or Python code, is refused by name."""
+    checked = 0
+    for path, _ in leaves(paper_raw):
+        for text in INJECTIONS:
+            config = yaml.safe_load(yaml.safe_dump(paper_raw))
+            set_at(config, path, text)
+            with pytest.raises(ConfigError) as err:
+                validate_config(config)
+            assert dotted(path) in str(err.value)
+            assert repr(text)[:40] in str(err.value)
+            checked += 1
+    assert checked >= 4 * 30
+
+
+def test_malformed_yaml(tmp_path):
+    bad = tmp_path / "broken.yaml"
+    bad.write_text("seed: 1\nparticles: {radius_min_m: 0.02\n")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        load_config(bad)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(ConfigError, match="does not exist"):
+        load_config(tmp_path / "absent.yaml")
+
+
+def test_top_level_must_be_mapping():
+    with pytest.raises(ConfigError, match="top level must be a mapping"):
+        validate_config([1, 2])
+
+
+@pytest.mark.parametrize("path", [("colour",), ("particles", "colour"), ("engines", "gpu")])
+def test_unknown_key(raw, path):
+    set_at(raw, path, 1)
+    with pytest.raises(ConfigError, match=rf"unknown key\(s\) '{path[-1]}'; allowed keys: "):
+        validate_config(raw)
+
+
+def test_missing_key(raw):
+    del raw["contact"]["friction"]
+    with pytest.raises(ConfigError, match=r"contact\.friction: required key is missing"):
+        validate_config(raw)
+
+
+@pytest.mark.parametrize("path, value, allowed", [
+    (("seed",), 1.5, "an integer in [1, 1000000]"),
+    (("seed",), True, "an integer"),
+    (("contact", "friction"), "0.3", "a number in [0, 2]"),
+    (("triaxial", "confining_pressures_pa"), 10000, "a list of 1 to 20 items"),
+    (("particles", "size_classes"), 2.5, "an integer in [1, 10]"),
+])
+def test_wrong_type(raw, path, value, allowed):
+    set_at(raw, path, value)
+    with pytest.raises(ConfigError) as err:
+        validate_config(raw)
+    assert f"{dotted(path)}: value {value!r} is not allowed; allowed: {allowed}" in str(err.value)
+
+
+@pytest.mark.parametrize("path, value", [
+    (("particles", "radius_min_m"), -0.01),
+    (("particles", "radius_max_m"), 3.0),
+    (("contact", "friction"), 2.5),
+    (("contact", "local_damping"), 1.0),
+    (("soil", "bulk_density_kg_m3"), 100),
+    (("fill", "timestep_s"), 0.5),
+    (("triaxial", "confining_pressures_pa", 1), 0),
+    (("engines", "time_limit_s"), 0),
+])
+def test_out_of_range(raw, path, value):
+    set_at(raw, path, value)
+    with pytest.raises(ConfigError) as err:
+        validate_config(raw)
+    assert f"{dotted(path)}: value {value!r} is not allowed" in str(err.value)
+
+
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
+def test_non_finite_numbers(raw, value):
+    raw["contact"]["friction"] = value
+    with pytest.raises(ConfigError, match=r"contact\.friction: value .* allowed: a finite number"):
+        validate_config(raw)
+
+
+def test_yaml_number_without_dot_gets_a_hint(tmp_path, paper_raw):
+    text = (ROOT / "config" / "paper.yaml").read_text().replace("1.0e+6", "1e6", 1)
+    path = tmp_path / "hint.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError, match=r"normal_stiffness_n_m: value '1e6'.*write 1\.0e\+6"):
+        load_config(path)
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda c: c["particles"].update(radius_max_m=0.01), "radius_max_m: value 0.01 is below"),
+    (lambda c: c["bin"].update(soil_depth_m=0.9), "soil_depth_m: value 0.9 exceeds"),
+    (lambda c: c["bin"].update(width_m=0.2), "bin.width_m: value 0.2 is under four"),
+    (lambda c: c["triaxial"].update(confining_pressures_pa=[2e4, 1e4]), "strictly increasing"),
+    (lambda c: c["triaxial"].update(strain_rate_1_s=1.0), "inertial number"),
+])
+def test_cross_checks(raw, change, message):
+    change(raw)
+    with pytest.raises(ConfigError, match=message):
+        validate_config(raw)
+
+
+def test_all_problems_reported_at_once(raw):
+    raw["seed"] = -1
+    raw["contact"]["friction"] = -1
+    with pytest.raises(ConfigError) as err:
+        validate_config(raw)
+    assert "seed:" in str(err.value) and "contact.friction:" in str(err.value)
+
+
+@pytest.mark.parametrize("stem", ["my config", "a.b", "a;b", "-dash", "\u00e9t\u00e9"])
+def test_config_name_must_be_safe(stem):
+    with pytest.raises(ConfigError, match="cannot name a results folder"):
+        config_name(f"/tmp/{stem}.yaml")
+
+
+def schema_nodes(node, path=()):
+    yield path, node
+    for key, sub in node.get("properties", {}).items():
+        yield from schema_nodes(sub, path + (key,))
+    if "items" in node:
+        yield from schema_nodes(node["items"], path + ("[]",))
+
+
+def test_schema_bounds_every_number_and_closes_every_object():
+    for path, node in schema_nodes(load_schema()):
+        kind = node.get("type")
+        if kind in ("number", "integer"):
+            assert "minimum" in node or "exclusiveMinimum" in node, path
+            assert "maximum" in node or "exclusiveMaximum" in node, path
+        if kind == "object":
+            assert node.get("additionalProperties") is False, path
+        if kind == "string":
+            assert "enum" in node, f"{path}: free-text strings are not allowed"

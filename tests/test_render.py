@@ -1,0 +1,101 @@
+"""Template rendering: only numbers and safe names get in, and rendered inputs match golden copies."""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+
+import pytest
+
+from dempipe.contexts import fill_context, liggghts_seeds, triaxial_context
+from dempipe.render import RenderError, render, render_to
+from tests.conftest import ROOT
+
+GOLDEN = ROOT / "tests" / "golden"
+
+# Every command the fill deck may use; a line outside this vocabulary means a template or a
+# value added something nobody reviewed.
+LIGGGHTS_COMMANDS = {
+    "atom_style", "atom_modify", "boundary", "newton", "communicate", "units", "processors",
+    "region", "create_box", "neighbor", "neigh_modify", "fix", "pair_style", "pair_coeff",
+    "timestep", "variable", "thermo_style", "thermo", "thermo_modify", "label", "run", "if",
+    "next", "jump", "unfix", "dump", "undump", "write_restart", "print",
+}
+
+
+def fill_deck(config):
+    return render("liggghts/fill.in.j2", fill_context(
+        config["seed"], config["particles"], config["contact"], config["soil"], config["bin"],
+        config["fill"]))
+
+
+def triaxial_script(config, pressure):
+    return render("yade/triaxial.py.j2", triaxial_context(
+        config["seed"], config["particles"], config["contact"], config["triaxial"], pressure))
+
+
+def check_golden(name, text):
+    """Compare with tests/golden/<name>; UPDATE_GOLDEN=1 rewrites it after a reviewed change."""
+    path = GOLDEN / name
+    if os.environ.get("UPDATE_GOLDEN") == "1":
+        path.write_text(text)
+    assert text == path.read_text(), f"{name} differs from its golden copy (diff to review)"
+
+
+def test_fill_deck_matches_golden(quick):
+    check_golden("fill_quick.in", fill_deck(quick))
+
+
+def test_triaxial_script_matches_golden(quick):
+    check_golden("triaxial_quick.py", triaxial_script(quick, 10000.0))
+
+
+def test_fill_deck_uses_only_known_commands(quick):
+    for line in fill_deck(quick).splitlines():
+        if line.strip() and not line.startswith("#"):
+            assert line.split()[0] in LIGGGHTS_COMMANDS, line
+
+
+def test_triaxial_script_is_python(quick):
+    compile(triaxial_script(quick, 10000.0), "triaxial.py", "exec")
+
+
+def test_fill_deck_has_one_template_per_size_class(quick):
+    deck = fill_deck(quick)
+    radii = re.findall(r"particletemplate/sphere \d+ atom_type 1 density constant \S+ radius constant (\S+)", deck)
+    assert [float(r) for r in radii] == [0.02344, 0.03907]
+
+
+@pytest.mark.parametrize("value", [
+    "1.0\nrun 100", "a b", "x;y", "$(rm)", True, math.nan, math.inf, None, {"a": 1},
+])
+def test_unsafe_values_are_refused(value):
+    with pytest.raises(RenderError):
+        render("liggghts/fill.in.j2", {"length": value})
+
+
+def test_undefined_name_is_an_error():
+    with pytest.raises(RenderError, match="undefined"):
+        render("liggghts/fill.in.j2", {})
+
+
+def test_missing_template():
+    with pytest.raises(RenderError, match="no template"):
+        render("liggghts/none.in.j2", {})
+
+
+def test_render_to_writes_atomically_and_hashes(tmp_path, quick):
+    out = tmp_path / "deck" / "fill.in"
+    digest = render_to("liggghts/fill.in.j2", fill_context(
+        quick["seed"], quick["particles"], quick["contact"], quick["soil"], quick["bin"],
+        quick["fill"]), out)
+    assert len(digest) == 64
+    assert [p.name for p in out.parent.iterdir()] == ["fill.in"]
+
+
+def test_liggghts_seeds_are_distinct_primes_over_10000():
+    seeds = liggghts_seeds(3, 6)
+    assert len(set(seeds)) == 6
+    assert all(s > 10000 and all(s % d for d in range(2, int(s**0.5) + 1)) for s in seeds)
+    assert liggghts_seeds(3, 6) == seeds and liggghts_seeds(4, 6) != seeds

@@ -1,0 +1,210 @@
+"""The engine runner against real YADE and LIGGGHTS: success, every failure mode, provenance.
+
+The inputs here are tiny hand-written scripts and decks that exercise the runner's checks;
+the physics of the workflow's own templates is tested in test_engines.py.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import textwrap
+import time
+
+import pytest
+
+from dempipe.runner import ENGINES, EngineError, _LogWatcher, run_engine
+
+pytestmark = pytest.mark.engine
+
+
+def yade_script(tmp_path, body: str):
+    path = tmp_path / "script.py"
+    path.write_text(textwrap.dedent(body))
+    return path
+
+
+def run_yade(tmp_path, body, outputs=("out.csv",), time_limit_s=120):
+    out = tmp_path / "results"
+    return run_engine(
+        "yade", yade_script(tmp_path, body),
+        outputs={name: out / name for name in outputs},
+        log_path=out / "run.log", provenance_path=out / "provenance.json",
+        parameters={"answer": 42}, seed=7, time_limit_s=time_limit_s,
+    )
+
+
+def leftovers(tmp_path):
+    """Everything in the results folder but the log."""
+    folder = tmp_path / "results"
+    return sorted(p.name for p in folder.iterdir() if p.name != "run.log") if folder.exists() else []
+
+
+FALLING_SPHERES = """
+    O.bodies.append([sphere((0, 0, 1 + i), 0.1) for i in range(3)])
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                 [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                 NewtonIntegrator(gravity=(0, 0, -9.81), damping=0)]
+    O.dt = 1e-4
+    O.run(1000, True)
+    with open("out.csv", "w") as fh:
+        fh.write("z_m\\n%.6f\\n" % O.bodies[0].state.pos[2])
+    print("DEMPIPE particles %d" % len(O.bodies))
+    print("DEMPIPE steps %d" % O.iter)
+    print("DEMPIPE drop_m %.6f" % (1 - O.bodies[0].state.pos[2]))
+    print("DEMPIPE done")
+"""
+
+
+def test_successful_run_moves_outputs_and_records_provenance(tmp_path):
+    record = run_yade(tmp_path, FALLING_SPHERES)
+    assert leftovers(tmp_path) == ["out.csv", "provenance.json"]
+    # 0.1 s of free fall: 0.049 m
+    assert record["reported"]["drop_m"] == pytest.approx(0.5 * 9.81 * 0.1**2, rel=0.02)
+    saved = json.loads((tmp_path / "results" / "provenance.json").read_text())
+    assert saved == record
+    assert record["engine"] == "yade" and record["engine_version"].startswith("20")
+    assert record["particles"] == 3 and record["steps"] == 1000
+    assert record["particle_steps_per_s"] == pytest.approx(3000 / record["wall_time_s"], rel=0.01)
+    assert record["seed"] == 7 and record["parameters"] == {"answer": 42}
+    assert len(record["input_sha256"]) == 64 and "out.csv" in record["outputs_sha256"]
+    assert "DEMPIPE done" in (tmp_path / "results" / "run.log").read_text()
+
+
+def test_python_exception_midway_fails_and_leaves_no_output(tmp_path):
+    with pytest.raises(EngineError) as err:
+        run_yade(tmp_path, """
+            open("out.csv", "w").write("x\\n1\\n")
+            raise ValueError("bond strength must be positive")
+        """)
+    assert "yade run failed: exit code 1: Traceback" in str(err.value)
+    assert "ValueError: bond strength must be positive" in str(err.value)
+    assert leftovers(tmp_path) == []
+    assert (tmp_path / "results" / "run.log").exists()
+
+
+def test_nan_in_output_fails(tmp_path):
+    with pytest.raises(EngineError, match="NaN or infinity in output out.csv"):
+        run_yade(tmp_path, """
+            open("out.csv", "w").write("sigma1_pa\\nnan\\n")
+            print("DEMPIPE done")
+        """)
+    assert leftovers(tmp_path) == []
+
+
+def test_input_that_stops_early_fails(tmp_path):
+    with pytest.raises(EngineError, match="did not run to its end"):
+        run_yade(tmp_path, 'open("out.csv", "w").write("x\\n1\\n")\n')
+    assert leftovers(tmp_path) == []
+
+
+def test_missing_output_fails(tmp_path):
+    with pytest.raises(EngineError, match="expected output.*out.csv"):
+        run_yade(tmp_path, 'print("DEMPIPE done")\n')
+
+
+def test_time_limit_kills_the_run(tmp_path):
+    start = time.monotonic()
+    with pytest.raises(EngineError, match="killed at the time limit of 4 s"):
+        run_yade(tmp_path, """
+            import time
+            print("DEMPIPE progress 0.1")
+            time.sleep(60)
+            print("DEMPIPE done")
+        """, time_limit_s=4)
+    assert time.monotonic() - start < 20
+    assert leftovers(tmp_path) == []
+
+
+def test_missing_engine_executable(tmp_path, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path / "empty"))
+    with pytest.raises(EngineError, match="yade not found on PATH: install the Debian package yade"):
+        run_yade(tmp_path, FALLING_SPHERES)
+    assert leftovers(tmp_path) == []
+
+
+LIGGGHTS_HEAD = """
+    atom_style granular
+    atom_modify map array
+    boundary f f f
+    newton off
+    communicate single vel yes
+    units si
+    region domain block 0 0.2 0 0.2 0 0.4 units box
+    create_box 1 domain
+    neighbor 0.002 bin
+    fix m1 all property/global youngsModulus peratomtype 5e6
+    fix m2 all property/global poissonsRatio peratomtype 0.3
+    fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+    fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+    pair_style gran model hertz tangential history
+    pair_coeff * *
+    timestep 1e-5
+    fix gravity all gravity 9.81 vector 0.0 0.0 -1.0
+    create_atoms 1 single 0.1 0.1 0.3
+    set atom 1 diameter 0.02 density 2500
+    fix integrate all nve/sphere
+    thermo_modify lost error
+"""
+
+
+def run_liggghts(tmp_path, tail: str):
+    deck = tmp_path / "deck.in"
+    deck.write_text(textwrap.dedent(LIGGGHTS_HEAD) + textwrap.dedent(tail))
+    out = tmp_path / "results"
+    return run_engine("liggghts", deck, outputs={"z.txt": out / "z.txt"},
+                      log_path=out / "run.log", provenance_path=out / "provenance.json",
+                      parameters={}, seed=None, time_limit_s=120)
+
+
+def test_liggghts_success_reports_version_and_counts(tmp_path):
+    record = run_liggghts(tmp_path, """
+        run 10000
+        variable z equal z[1]
+        print "$z" file z.txt
+        print "DEMPIPE particles $(atoms)"
+        print "DEMPIPE steps $(step)"
+        print "DEMPIPE z_m $z"
+        print "DEMPIPE done"
+    """)
+    assert record["engine_version"] == "LIGGGHTS-PUBLIC 3.8.0"
+    assert record["particles"] == 1 and record["steps"] == 10000
+    # 0.1 s of free fall from 0.3 m
+    assert record["reported"]["z_m"] == pytest.approx(0.3 - 0.5 * 9.81 * 0.01, abs=1e-3)
+
+
+def test_liggghts_rejected_deck_fails_with_its_error(tmp_path):
+    with pytest.raises(EngineError) as err:
+        run_liggghts(tmp_path, """
+            run 100
+            fix broken all no_such_style 1
+            print "DEMPIPE done"
+        """)
+    assert "liggghts run failed: exit code 1: ERROR: Invalid fix style" in str(err.value)
+    assert any(line.startswith("ERROR") for line in err.value.log_tail)
+    assert leftovers(tmp_path) == []
+
+
+def test_liggghts_lost_particles_fail(tmp_path):
+    # No floor: the sphere falls out of the fixed box and LIGGGHTS reports it lost.
+    with pytest.raises(EngineError, match="Lost atoms"):
+        run_liggghts(tmp_path, """
+            run 40000
+            print "$(z[1])" file z.txt
+            print "DEMPIPE done"
+        """)
+    assert leftovers(tmp_path) == []
+
+
+def test_progress_line_shows_percent_and_eta(capsys):
+    log = io.StringIO()
+    watcher = _LogWatcher(label="yade triaxial", log_file=log, engine=ENGINES["yade"],
+                          progress_every_s=0)
+    watcher.started -= 10  # ten seconds in
+    for line in ("Running script\n", "DEMPIPE progress 0.25\n", "DEMPIPE particles 150\n"):
+        watcher.feed(line)
+    err = capsys.readouterr().err
+    assert "[yade triaxial]  25.0 %  elapsed 0:00:10  ETA 0:00:30" in err
+    assert watcher.markers == {"progress": 0.25, "particles": 150}
+    assert log.getvalue().count("\n") == 3

@@ -1,0 +1,78 @@
+"""The Snakemake workflow as a user runs it: lint, dry runs, bad configs, the quick DAG end to end."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from tests.conftest import ROOT
+
+SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+
+
+def snakemake(*args, cwd=ROOT, timeout=900):
+    return subprocess.run([SNAKEMAKE, "-s", str(ROOT / "Snakefile"), *args], cwd=cwd,
+                          capture_output=True, text=True, timeout=timeout, check=False)
+
+
+def test_lint_is_clean():
+    result = snakemake("--lint", "--configfile", str(ROOT / "config" / "quick.yaml"))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "Congratulations, your workflow is in a good condition!" in result.stdout + result.stderr
+
+
+def test_paper_dry_run_is_the_default_and_plans_every_pressure(tmp_path):
+    result = snakemake("--dry-run", "--directory", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    text = result.stdout + result.stderr
+    assert "results/paper/summary.json" in text
+    paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
+    for pressure in paper["triaxial"]["confining_pressures_pa"]:
+        assert f"results/paper/triaxial/sigma3_pa~{pressure}/curve.csv" in text
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda c: c["contact"].update(friction="0.3\nrun 10"), "contact.friction: value"),
+    (lambda c: c.update(colour="red"), "unknown key(s) 'colour'"),
+    (lambda c: c["triaxial"].update(confining_pressures_pa=[]), "confining_pressures_pa: value []"),
+])
+def test_bad_config_fails_before_any_job(tmp_path, change, message):
+    config = yaml.safe_load((ROOT / "config" / "quick.yaml").read_text())
+    change(config)
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(config))
+    result = snakemake("--cores", "1", "--configfile", str(path), "--directory", str(tmp_path))
+    assert result.returncode != 0
+    assert message in result.stderr + result.stdout
+    assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.engine
+def test_quick_dag_end_to_end(tmp_path):
+    config = tmp_path / "quick.yaml"
+    shutil.copy(ROOT / "config" / "quick.yaml", config)
+    result = snakemake("--cores", "2", "--configfile", str(config), "--directory", str(tmp_path))
+    assert result.returncode == 0, result.stderr[-3000:]
+    out = tmp_path / "results" / "quick"
+    summary = json.loads((out / "summary.json").read_text())
+    bed = summary["soil_bin"]
+    assert 0.36 < bed["porosity"] < 0.5 and 100 < bed["particles"]
+    assert 1500 < bed["bulk_density_kg_m3"] < 2000
+    strength = summary["triaxial"]
+    assert [row["confining_pressure_pa"] for row in strength] == [10000, 40000]
+    assert all(row["peak_sigma1_pa"] > 1.2 * row["confining_pressure_pa"] for row in strength)
+    assert strength[1]["peak_sigma1_pa"] > strength[0]["peak_sigma1_pa"]
+    assert summary["engines"] == {"liggghts": "LIGGGHTS-PUBLIC 3.8.0", "yade": "2023.02a"}
+    for stage in summary["performance"].values():
+        assert stage["particle_steps_per_s"] > 1e4 and stage["wall_time_s"] > 0
+    for folder in (out / "soil_bin", out / "triaxial"):
+        assert not [p for p in folder.rglob(".*-run-*")], "staging folders left behind"
+    # A second run has nothing to do.
+    again = snakemake("--cores", "2", "--configfile", str(config), "--directory", str(tmp_path), "-n")
+    assert "Nothing to be done" in again.stdout + again.stderr
