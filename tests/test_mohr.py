@@ -1,0 +1,97 @@
+"""Mohr-Coulomb fits: exact on synthetic circles, honest errors on noisy ones, clear refusals.
+
+All inputs here are synthetic stress states computed from a chosen c and phi.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from calibration.mohr import FitError, fit_coulomb, fit_envelope, mohr_circle
+
+
+def failure_sigma1(sigma3, cohesion, phi_deg):
+    n = math.tan(math.radians(45 + phi_deg / 2)) ** 2
+    return n * np.asarray(sigma3, float) + 2 * cohesion * math.sqrt(n)
+
+
+@pytest.mark.parametrize("cohesion, phi", [(7065.0, 32.0), (0.0, 31.0), (80e3, 22.0), (500.0, 5.0)])
+def test_envelope_recovers_exact_parameters(cohesion, phi):
+    sigma3 = [10e3, 20e3, 40e3]
+    fit = fit_envelope(sigma3, failure_sigma1(sigma3, cohesion, phi))
+    assert fit.cohesion == pytest.approx(cohesion, abs=1e-6)
+    assert fit.friction_angle == pytest.approx(phi, abs=1e-9)
+    assert fit.r_squared == pytest.approx(1.0)
+
+
+def test_line_is_tangent_to_every_circle():
+    sigma3 = np.array([10e3, 20e3, 40e3])
+    fit = fit_envelope(sigma3, failure_sigma1(sigma3, 7065.0, 32.0))
+    phi = math.radians(fit.friction_angle)
+    for s3, s1 in zip(sigma3, failure_sigma1(sigma3, 7065.0, 32.0)):
+        centre, radius = (s1 + s3) / 2, (s1 - s3) / 2
+        # distance from the centre to the line tau = c + sigma tan(phi)
+        distance = (fit.cohesion + centre * math.tan(phi)) * math.cos(phi)
+        assert distance == pytest.approx(radius, rel=1e-9)
+
+
+def test_two_points_fit_exactly_without_error_estimate():
+    fit = fit_envelope([10e3, 40e3], failure_sigma1([10e3, 40e3], 7065.0, 32.0))
+    assert fit.friction_angle == pytest.approx(32.0)
+    assert math.isnan(fit.cohesion_se) and math.isnan(fit.friction_angle_se)
+
+
+def test_noisy_circles_fall_within_reported_errors():
+    rng = np.random.default_rng(2024)
+    sigma3 = np.repeat([10e3, 20e3, 40e3, 80e3], 5)
+    misses = []
+    for _ in range(200):
+        # equal scatter at every pressure, as least squares assumes
+        sigma1 = failure_sigma1(sigma3, 7065.0, 32.0) + 2e3 * rng.standard_normal(sigma3.size)
+        fit = fit_envelope(sigma3, sigma1)
+        misses.append((abs(fit.cohesion - 7065.0) > 2 * fit.cohesion_se,
+                       abs(fit.friction_angle - 32.0) > 2 * fit.friction_angle_se))
+    miss_rate = np.mean(misses, axis=0)
+    # two standard errors hold about 95 % of fits if the errors are right
+    assert (miss_rate < 0.12).all(), miss_rate
+
+
+def test_coulomb_recovers_shear_box_line():
+    sigma = np.array([10e3, 20e3, 40e3])
+    tau = 7065.0 + sigma * math.tan(math.radians(32.0))
+    fit = fit_coulomb(sigma, tau)
+    assert fit.cohesion == pytest.approx(7065.0) and fit.friction_angle == pytest.approx(32.0)
+
+
+@pytest.mark.parametrize("sigma3, sigma1, message", [
+    ([10e3], [30e3], "at least two points"),
+    ([10e3, 20e3], [30e3], "has 2 values but sigma1 has 1"),
+    ([10e3, 20e3], [30e3, 15e3], "every sigma1 must exceed its sigma3"),
+    ([-10e3, 20e3], [30e3, 60e3], "negative values"),
+    ([10e3, float("nan")], [30e3, 60e3], "non-finite"),
+    ([10e3, 20e3], [30e3, float("inf")], "non-finite"),
+    ([10e3, 10e3], [30e3, 35e3], "two different values"),
+    ([10e3, 20e3], [30e3, 35e3], "outside 0-90"),
+])
+def test_envelope_refuses_bad_input(sigma3, sigma1, message):
+    with pytest.raises(FitError, match=message):
+        fit_envelope(sigma3, sigma1)
+
+
+@pytest.mark.parametrize("sigma, tau, message", [
+    ([10e3, 20e3], [30e3, 20e3], "outside 0-90"),
+    ([10e3], [5e3], "at least two points"),
+    ([10e3, 20e3], [5e3, -1.0], "negative"),
+])
+def test_coulomb_refuses_bad_input(sigma, tau, message):
+    with pytest.raises(FitError, match=message):
+        fit_coulomb(sigma, tau)
+
+
+def test_mohr_circle_spans_sigma3_to_sigma1():
+    sigma, tau = mohr_circle(10e3, 30e3)
+    assert sigma.min() == pytest.approx(10e3) and sigma.max() == pytest.approx(30e3)
+    assert tau.max() == pytest.approx(10e3) and tau.min() >= -1e-9
