@@ -1,0 +1,119 @@
+"""The calibration loop's decisions: has an iteration converged, and what to try next.
+
+The loop itself is explicit and engine-blind (GrainLearning's pattern): propose micro-
+parameters -> run the virtual tests (Snakemake jobs) -> fit c and phi -> test the stopping
+rule -> propose again. Every decision is a pure function of the history on disk, so a
+calibration resumes after a crash and reruns give the same sequence.
+
+Two micro-parameters are iterated: the inter-particle friction coefficient mu, which mostly
+sets phi, and one factor k scaling both bond strengths (their ratio stays the config's),
+which mostly sets c. Measured on this model, c grows roughly as a power of k (k 7 -> 75 took
+c from 0.5 to 22 kPa), so the search works on
+    x = (mu, ln k),   y = (phi [deg], asinh(c / c_ref)),   c_ref = c_scale / 10,
+where asinh is logarithmic for large c and still defined for the small negative cohesions a
+fit can return. It is Broyden's method on y(x) - y_target from a diagonal Jacobian (dphi/dmu
+~ 80 deg, d asinh(c/c_ref) / d ln k ~ 1), each step scaled down as a whole to |d mu| <= 0.15
+and a factor of 5 in k, then kept inside the configured bounds. Convergence is judged on c and phi themselves.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+INITIAL_JACOBIAN = np.array([[80.0, 0.0], [0.0, 1.0]])
+MAX_STEP = np.array([0.15, math.log(5.0)])
+
+
+@dataclass(frozen=True)
+class Settings:
+    friction_angle_tolerance_deg: float
+    cohesion_tolerance_fraction: float
+    friction_min: float
+    friction_max: float
+    bond_strength_scale_min: float
+    bond_strength_scale_max: float
+    # c within this of a zero-cohesion target counts as matched (10 % of nothing is nothing)
+    cohesion_floor_pa: float = 500.0
+
+    @classmethod
+    def from_config(cls, calibration: dict) -> "Settings":
+        return cls(**{k: calibration[k] for k in (
+            "friction_angle_tolerance_deg", "cohesion_tolerance_fraction", "friction_min",
+            "friction_max", "bond_strength_scale_min", "bond_strength_scale_max")})
+
+    def cohesion_scale(self, target_cohesion: float) -> float:
+        return max(target_cohesion, self.cohesion_floor_pa / self.cohesion_tolerance_fraction)
+
+
+def misfit(result: dict, target: dict, settings: Settings) -> np.ndarray:
+    """(phi error in deg, c error in units of the cohesion scale)."""
+    scale = settings.cohesion_scale(target["cohesion_pa"])
+    return np.array([result["friction_angle_deg"] - target["friction_angle_deg"],
+                     (result["cohesion_pa"] - target["cohesion_pa"]) / scale])
+
+
+def converged(result: dict, target: dict, settings: Settings) -> bool:
+    dphi, dc = misfit(result, target, settings)
+    return bool(abs(dphi) <= settings.friction_angle_tolerance_deg
+                and abs(dc) <= settings.cohesion_tolerance_fraction)
+
+
+def score(result: dict, target: dict, settings: Settings) -> float:
+    """Distance from the target in tolerances (<= 1 on both axes means converged)."""
+    dphi, dc = misfit(result, target, settings)
+    return float(max(abs(dphi) / settings.friction_angle_tolerance_deg,
+                     abs(dc) / settings.cohesion_tolerance_fraction))
+
+
+def _x(entry: dict) -> np.ndarray:
+    return np.array([entry["friction"], math.log(entry["bond_strength_scale"])])
+
+
+def _residual(entry: dict, target: dict, settings: Settings) -> np.ndarray:
+    """y(x) - y_target in the search's transformed outputs."""
+    reference = settings.cohesion_scale(target["cohesion_pa"]) / 10.0
+    return np.array([entry["friction_angle_deg"] - target["friction_angle_deg"],
+                     math.asinh(entry["cohesion_pa"] / reference)
+                     - math.asinh(target["cohesion_pa"] / reference)])
+
+
+def jacobian(history: list[dict], target: dict, settings: Settings) -> np.ndarray:
+    """Broyden's rank-one updates of the initial Jacobian along the iterations so far."""
+    jac = INITIAL_JACOBIAN.copy()
+    for before, after in zip(history, history[1:]):
+        dx = _x(after) - _x(before)
+        df = _residual(after, target, settings) - _residual(before, target, settings)
+        if dx @ dx > 1e-12:
+            candidate = jac + np.outer(df - jac @ dx, dx) / (dx @ dx)
+            # an update that makes the model lose the expected monotonic trends is noise
+            if candidate[0, 0] > 1.0 and candidate[1, 1] > 0.05:
+                jac = candidate
+    return jac
+
+
+def propose(history: list[dict], target: dict, settings: Settings) -> dict:
+    """Next micro-parameters from the history (each entry: parameters and fitted c, phi)."""
+    last = history[-1]
+    residual = _residual(last, target, settings)
+    jac = jacobian(history, target, settings)
+    try:
+        step = -np.linalg.solve(jac, residual)
+    except np.linalg.LinAlgError:
+        step = -np.linalg.solve(INITIAL_JACOBIAN, residual)
+    # Shrink the whole step to the limits, keeping its direction: clipping each component
+    # alone would keep the compensation in one parameter for a move the other never makes.
+    step *= min(1.0, float(np.min(MAX_STEP / np.maximum(np.abs(step), 1e-300))))
+    friction, log_scale = _x(last) + step
+    return {
+        "friction": float(np.clip(friction, settings.friction_min, settings.friction_max)),
+        "bond_strength_scale": float(np.clip(math.exp(log_scale), settings.bond_strength_scale_min,
+                                             settings.bond_strength_scale_max)),
+    }
+
+
+def best(history: list[dict], target: dict, settings: Settings) -> dict:
+    """The iteration closest to the target (the last converged one if any converged)."""
+    return min(reversed(history), key=lambda entry: score(entry, target, settings))
