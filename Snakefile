@@ -7,7 +7,9 @@ min_version("9.0")
 
 include: "workflows/common.smk"
 include: "workflows/soil_bin.smk"
-include: "workflows/triaxial.smk"
+include: "workflows/calibration.smk"
+include: "workflows/shear_box.smk"
+include: "workflows/figures.smk"
 include: "workflows/summary.smk"
 
 

@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
-
-import pandas as pd
-
+import os
 from dempipe.atomic import write_json
 
 
@@ -21,24 +18,38 @@ def performance_entry(provenance: dict) -> dict:
     return {key: provenance[key] for key in keys}
 
 
-def build_summary(*, config_name: str, packing_path, strength_path,
-                  provenance_paths: dict[str, str]) -> dict:
-    """Collect the tables of one run into one dict; paths in it are relative to the summary."""
+def build_summary(*, config_name: str, packing_path, material_path, shear_fit_path,
+                  figure_paths: dict[str, str], provenance_paths: dict[str, str],
+                  summary_dir) -> dict:
+    """Collect the tables of one run into one dict; figure paths relative to ``summary_dir``."""
     packing = _read_json(packing_path)
-    strength = pd.read_csv(strength_path)
+    material = _read_json(material_path)
+    shear = _read_json(shear_fit_path)
     provenance = {stage: _read_json(path) for stage, path in provenance_paths.items()}
     return {
         "config": config_name,
         "soil_bin": {key: packing[key] for key in (
             "particles", "bulk_density_kg_m3", "target_bulk_density_kg_m3", "porosity",
             "packing_fraction", "bed_height_m")},
-        "triaxial": strength.to_dict(orient="records"),
+        "calibration": {
+            "target_cohesion_pa": material["target"]["cohesion_pa"],
+            "target_friction_angle_deg": material["target"]["friction_angle_deg"],
+            "target_source": material["target"]["source"],
+            "yade_cohesion_pa": material["cohesion_pa"],
+            "yade_friction_angle_deg": material["friction_angle_deg"],
+            "iterations": material["iterations"],
+            "converged": material["converged"],
+            "micro": material["micro"],
+            "shear_box_cohesion_pa": shear["cohesion_pa"],
+            "shear_box_friction_angle_deg": shear["friction_angle_deg"],
+        },
+        "figures": {name: os.path.relpath(path, summary_dir) for name, path in figure_paths.items()},
         "engines": {p["engine"]: p["engine_version"] for p in provenance.values()},
         "performance": {stage: performance_entry(p) for stage, p in provenance.items()},
     }
 
 
 def write_summary(summary_path, **kwargs) -> dict:
-    summary = build_summary(**kwargs)
+    summary = build_summary(summary_dir=os.path.dirname(os.path.abspath(summary_path)), **kwargs)
     write_json(summary_path, summary)
     return summary

@@ -7,9 +7,11 @@ import json
 import pandas as pd
 
 from dempipe.atomic import write_csv, write_json
+from dempipe.contexts import triaxial_context, yade_material
+from dempipe.stage import render_input
 
 CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
-                 "porosity", "unbalanced_force")
+                 "porosity", "intact_bonds", "unbalanced_force")
 
 
 def read_curve(path) -> pd.DataFrame:
@@ -44,6 +46,8 @@ def write_run_summary(curve_path, provenance_path, summary_path) -> dict:
     summary["inertial_number"] = provenance["reported"]["inertial_number"]
     summary["porosity_consolidated"] = provenance["reported"]["porosity_consolidated"]
     summary["particles"] = provenance["particles"]
+    summary["bonds_initial"] = provenance["reported"]["bonds_initial"]
+    summary["bonds_final"] = provenance["reported"]["bonds_final"]
     write_json(summary_path, summary)
     return summary
 
@@ -57,3 +61,13 @@ def tabulate_runs(summary_paths, table_path) -> pd.DataFrame:
     table = pd.DataFrame(rows).sort_values("confining_pressure_pa", ignore_index=True)
     write_csv(table_path, table)
     return table
+
+
+def render_triaxial(micro_path, out, *, seed: int, particles: dict, contact: dict, bond: dict,
+                    triaxial: dict, pressure: float) -> None:
+    """Render the triaxial script of one confining pressure for an iteration's micro-parameters."""
+    with open(micro_path, encoding="utf-8") as fh:
+        micro = json.load(fh)
+    material = yade_material(particles, contact, bond, micro)
+    render_input("yade/triaxial.py.j2", triaxial_context(seed, particles, material, triaxial,
+                                                         pressure), out)

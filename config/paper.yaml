@@ -13,12 +13,25 @@ particles:
 
 contact:                          # Table 3, PFC3D linear contact
   normal_stiffness_n_m: 1.0e+6    # Kn
-  shear_stiffness_n_m: 1.0e+3     # Ks
+  # Table 3 gives Ks = 1.0e+3 N/m (Ks/Kn = 0.001). With it a contact reaches its friction
+  # limit only after ~5 cm of slip, so friction never acts and the calibration cannot exceed
+  # phi ~ 11 deg whatever mu is (measured; README "Deviations from the paper"). Ks/Kn = 0.25,
+  # PFC3D's usual ratio, is used instead.
+  shear_stiffness_n_m: 2.5e+5     # Ks
   friction: 0.3                   # between particles
   local_damping: 0.3              # "Coulomb damping" 0.3
   viscous_damping_normal: 0.2
   viscous_damping_shear: 0.2
   tool_friction: 0.6              # between particle and sweep
+  rolling_resistance: 0.3         # not in the paper (see README, deviations)
+  rolling_stiffness_ratio: 2.0
+
+bond:                             # Table 3 parallel bond, "heavy soil"
+  radius_multiplier: 1.0          # pb_rad
+  normal_stiffness_pa_m: 3.0e+5   # pb_kn
+  shear_stiffness_pa_m: 3.0e+2    # pb_ks
+  normal_strength_pa: 1.0e+5      # pb_nstren
+  shear_strength_pa: 1.0e+3       # pb_sstren
 
 soil:
   bulk_density_kg_m3: 1850
@@ -41,6 +54,21 @@ triaxial:
   confining_pressures_pa: [10000, 20000, 40000]
   strain_rate_1_s: 0.02
   max_axial_strain: 0.15
+
+shear_box:
+  specimen_particles: 400
+  normal_stresses_pa: [10000, 20000, 40000]
+  shear_velocity_m_s: 0.01
+  max_shear_displacement: 0.12
+
+calibration:
+  target:
+    strength:                     # Fig. 8: phi = 32 deg, c = 7064.88 Pa
+      cohesion_pa: 7065
+      friction_angle_deg: 32
+  friction_angle_tolerance_deg: 1.0
+  cohesion_tolerance_fraction: 0.1
+  max_iterations: 8
 
 engines:
   yade_threads: 1

@@ -10,12 +10,21 @@ particles:
 
 contact:
   normal_stiffness_n_m: 1.0e+6
-  shear_stiffness_n_m: 1.0e+3
+  shear_stiffness_n_m: 2.5e+5      # Ks/Kn = 0.25, see config/paper.yaml
   friction: 0.3
   local_damping: 0.3
   viscous_damping_normal: 0.2
   viscous_damping_shear: 0.2
   tool_friction: 0.6
+  rolling_resistance: 0.3
+  rolling_stiffness_ratio: 2.0
+
+bond:                             # Table 3 parallel bond, "heavy soil"
+  radius_multiplier: 1.0          # pb_rad
+  normal_stiffness_pa_m: 3.0e+5   # pb_kn
+  shear_stiffness_pa_m: 3.0e+2    # pb_ks
+  normal_strength_pa: 1.0e+5      # pb_nstren
+  shear_strength_pa: 1.0e+3       # pb_sstren
 
 soil:
   bulk_density_kg_m3: 1850
@@ -37,7 +46,22 @@ triaxial:
   specimen_particles: 150
   confining_pressures_pa: [10000, 40000]
   strain_rate_1_s: 0.025
-  max_axial_strain: 0.04
+  max_axial_strain: 0.15
+
+shear_box:
+  specimen_particles: 150
+  normal_stresses_pa: [10000, 40000]
+  shear_velocity_m_s: 0.02
+  max_shear_displacement: 0.1
+
+calibration:
+  target:
+    strength:
+      cohesion_pa: 7065
+      friction_angle_deg: 32
+  friction_angle_tolerance_deg: 1.0
+  cohesion_tolerance_fraction: 0.1
+  max_iterations: 6
 
 engines:
   time_limit_s: 600

@@ -7,7 +7,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: DEM tillage workflow configuration
 type: object
 additionalProperties: false
-required: [seed, particles, contact, soil, bin, fill, triaxial, engines]
+required: [seed, particles, contact, bond, soil, bin, fill, triaxial, shear_box, calibration, engines]
 properties:
   seed:
     description: Master random seed; every engine seed is derived from it.
@@ -54,6 +54,35 @@ properties:
       viscous_damping_normal: {type: number, minimum: 0, maximum: 0.99, description: Normal critical-damping ratio.}
       viscous_damping_shear: {type: number, minimum: 0, maximum: 0.99, description: Shear critical-damping ratio.}
       tool_friction: {type: number, minimum: 0, maximum: 2, description: Particle-tool friction coefficient.}
+      rolling_resistance:
+        description: >-
+          Rolling-resistance coefficient (YADE etaRoll: the moment limit is this times the
+          normal force times the smaller radius). Not in the paper, which used PFC3D without it.
+        type: number
+        minimum: 0
+        maximum: 2
+        default: 0.0
+      rolling_stiffness_ratio:
+        description: Rolling stiffness over ks * R1 * R2 (YADE alphaKr).
+        type: number
+        minimum: 0
+        maximum: 100
+        default: 2.0
+
+  bond:
+    description: >-
+      PFC3D parallel bond (the paper's Table 3), created once between touching particles after
+      consolidation. Mapped to YADE's CohFrictMat by dempipe.contact.yade_bond.
+    type: object
+    additionalProperties: false
+    required: [radius_multiplier, normal_stiffness_pa_m, shear_stiffness_pa_m, normal_strength_pa,
+               shear_strength_pa]
+    properties:
+      radius_multiplier: {type: number, minimum: 0.1, maximum: 2, description: pb_rad (bond radius over the smaller particle radius).}
+      normal_stiffness_pa_m: {type: number, minimum: 0, maximum: 1.0e+13, description: pb_kn.}
+      shear_stiffness_pa_m: {type: number, minimum: 0, maximum: 1.0e+13, description: pb_ks.}
+      normal_strength_pa: {type: number, minimum: 0, maximum: 1.0e+10, description: pb_nstren (tensile).}
+      shear_strength_pa: {type: number, minimum: 0, maximum: 1.0e+10, description: pb_sstren.}
 
   soil:
     description: Target properties of the soil the packing represents.
@@ -101,7 +130,7 @@ properties:
     additionalProperties: false
     required: [specimen_particles, confining_pressures_pa, strain_rate_1_s, max_axial_strain]
     properties:
-      specimen_particles: {type: integer, minimum: 20, maximum: 200000}
+      specimen_particles: {type: integer, minimum: 20, maximum: 20000}
       confining_pressures_pa:
         description: Confining pressures sigma3, one run each, strictly increasing.
         type: array
@@ -116,6 +145,88 @@ properties:
         exclusiveMinimum: 0
         maximum: 0.1
         default: 1.0e-3
+      consolidation_friction:
+        description: >-
+          Inter-particle friction while the specimen is consolidated; lower gives a denser
+          packing. The test itself runs with the calibrated friction.
+        type: number
+        minimum: 0
+        maximum: 2
+        default: 0.0
+      timestep_safety:
+        description: Time step as a fraction of YADE's P-wave critical step.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.5
+
+  shear_box:
+    description: Virtual direct shear box in YADE (facet box, servo-held lid).
+    type: object
+    additionalProperties: false
+    required: [specimen_particles, normal_stresses_pa, shear_velocity_m_s, max_shear_displacement]
+    properties:
+      specimen_particles: {type: integer, minimum: 20, maximum: 20000}
+      normal_stresses_pa:
+        description: Normal stresses on the lid, one run each, strictly increasing.
+        type: array
+        minItems: 1
+        maxItems: 20
+        items: {type: number, minimum: 10, maximum: 1.0e+8}
+      shear_velocity_m_s: {type: number, minimum: 1.0e-6, maximum: 1, description: Speed of the upper frame.}
+      max_shear_displacement:
+        description: Shearing ends at this displacement, as a fraction of the box side.
+        type: number
+        minimum: 0.01
+        maximum: 0.3
+
+  calibration:
+    description: >-
+      The macroscopic strength the bonded packing is calibrated to, and the loop's limits.
+      Give the target as exactly one of strength, soil_type or lab_triaxial.
+    type: object
+    additionalProperties: false
+    required: [target, max_iterations]
+    properties:
+      target:
+        type: object
+        additionalProperties: false
+        properties:
+          strength:
+            type: object
+            additionalProperties: false
+            required: [cohesion_pa, friction_angle_deg]
+            properties:
+              cohesion_pa: {type: number, minimum: 0, maximum: 1.0e+7}
+              friction_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+          soil_type:
+            description: A soil of the paper's Table 4 (calibration/data/soil_types.csv).
+            type: string
+            enum: [sandy_gravel, sand_slightly_silty, silty_sand, silty_fine_sand, sandy_silt,
+                   clay_w50, moist_clay, clay_w50_70, clay_w70]
+          lab_triaxial:
+            description: Measured peak strengths, fitted with the same Mohr-Coulomb code.
+            type: object
+            additionalProperties: false
+            required: [sigma3_pa, sigma1_pa]
+            properties:
+              sigma3_pa:
+                type: array
+                minItems: 2
+                maxItems: 50
+                items: {type: number, minimum: 0, maximum: 1.0e+9}
+              sigma1_pa:
+                type: array
+                minItems: 2
+                maxItems: 50
+                items: {type: number, minimum: 0, maximum: 1.0e+9}
+      friction_angle_tolerance_deg: {type: number, exclusiveMinimum: 0, maximum: 20, default: 1.0}
+      cohesion_tolerance_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1}
+      max_iterations: {type: integer, minimum: 1, maximum: 30}
+      friction_min: {type: number, minimum: 0, maximum: 2, default: 0.05}
+      friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
+      bond_strength_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4}
+      bond_strength_scale_max: {type: number, minimum: 1, maximum: 1.0e+6, default: 1.0e+4}
 
   engines:
     description: How the engines run.

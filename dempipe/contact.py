@@ -50,3 +50,34 @@ def liggghts_damping(damping_ratio: float, stiffness: float, mass: float) -> flo
     """Mass-scaled dashpot coefficient (1/s) of a pair of spheres of ``mass`` each."""
     effective_mass = mass / 2.0
     return 2.0 * damping_ratio * math.sqrt(stiffness / effective_mass)
+
+
+def yade_bond(strength_pa: float, radius_multiplier: float) -> float:
+    """YADE cohesion (Pa) giving the same bond force limit as a PFC3D parallel bond.
+
+    PFC3D: a bond of radius lambda * Rmin fails at strength * pi (lambda Rmin)^2 (its moment
+    part ignored). YADE: CohFrictPhys gets normalAdhesion = normalCohesion * Rmin^2, with no pi,
+    so normalCohesion = pi * lambda^2 * strength; likewise for shear.
+    """
+    return math.pi * radius_multiplier**2 * strength_pa
+
+
+def bond_stiffness_fraction(bond_stiffness_pa_m: float, radius_multiplier: float,
+                            radius: float, contact_stiffness: float) -> float:
+    """A parallel bond's own spring (pb_k * bond area) over the contact spring it parallels.
+
+    YADE's CohFrictPhys keeps the contact stiffness for bonded contacts and adds none, so this
+    is the relative stiffness the YADE model leaves out.
+    """
+    return bond_stiffness_pa_m * math.pi * (radius_multiplier * radius) ** 2 / contact_stiffness
+
+
+def class_counts(radii: list[float], total: int) -> list[int]:
+    """Number of spheres per size class for equal mass fractions, summing to ``total``."""
+    weights = [r**-3 for r in radii]
+    raw = [total * w / sum(weights) for w in weights]
+    counts = [max(1, int(x)) for x in raw]
+    # hand the remainder to the classes that lost most in rounding down
+    for i in sorted(range(len(raw)), key=lambda i: counts[i] - raw[i])[: total - sum(counts)]:
+        counts[i] += 1
+    return counts

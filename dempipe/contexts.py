@@ -67,24 +67,72 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_
     }
 
 
-def triaxial_context(seed: int, particles: dict, contact_cfg: dict, triaxial: dict,
-                     confining_pressure_pa: float) -> dict:
-    """Context of ``yade/triaxial.py.j2``: consolidation at sigma3, then axial loading."""
+def initial_micro(contact_cfg: dict) -> dict:
+    """The micro-parameters the calibration starts from: the config's own (Table 3) values."""
+    return {"friction": contact_cfg["friction"], "bond_strength_scale": 1.0}
+
+
+def yade_material(particles: dict, contact_cfg: dict, bond: dict, micro: dict) -> dict:
+    """CohFrictMat parameters for the PFC3D-style config and the calibrated micro-parameters."""
     r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
                                  particles["size_classes"])
     kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
+    scale, lam = micro["bond_strength_scale"], bond["radius_multiplier"]
     return {
-        "seed": seed,
-        "particles": triaxial["specimen_particles"],
-        "radius_min": particles["radius_min_m"],
-        "radius_max": particles["radius_max_m"],
-        "density": particles["density_kg_m3"],
         "young": contact.yade_young_modulus(kn, r_mean),
         "poisson": contact.yade_poisson(kn, ks),
-        "friction": contact_cfg["friction"],
+        "normal_stiffness": kn,
+        "friction": micro["friction"],
+        "rolling_resistance": contact_cfg["rolling_resistance"],
+        "rolling_stiffness": contact_cfg["rolling_stiffness_ratio"],
         "local_damping": contact_cfg["local_damping"],
+        "normal_cohesion": contact.yade_bond(scale * bond["normal_strength_pa"], lam),
+        "shear_cohesion": contact.yade_bond(scale * bond["shear_strength_pa"], lam),
+        "bond_normal_stiffness_fraction": contact.bond_stiffness_fraction(
+            bond["normal_stiffness_pa_m"], lam, particles["radius_min_m"], kn),
+        "density": particles["density_kg_m3"],
+    }
+
+
+def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
+                     confining_pressure_pa: float) -> dict:
+    """Context of ``yade/triaxial.py.j2``: consolidation at sigma3, bonding, axial loading."""
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    return {
+        **material,
+        "seed": seed,
+        "class_radii": radii,
+        "class_counts": contact.class_counts(radii, triaxial["specimen_particles"]),
         "sigma3": confining_pressure_pa,
         "strain_rate": triaxial["strain_rate_1_s"],
         "max_strain": triaxial["max_axial_strain"],
+        "timestep_safety": triaxial["timestep_safety"],
+        "consolidation_friction": triaxial["consolidation_friction"],
+        "record_every": 200,
+        "max_consolidation_steps": 400000,
         "curve_file": "curve.csv",
+        "spheres_file": "spheres.csv",
+        "bonds_file": "bonds.csv",
+    }
+
+
+def shear_box_context(seed: int, particles: dict, material: dict, shear_box: dict,
+                      triaxial: dict, normal_stress_pa: float) -> dict:
+    """Context of ``yade/shear_box.py.j2``; specimen preparation follows the triaxial test's."""
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    return {
+        **material,
+        "seed": seed,
+        "class_radii": radii,
+        "class_counts": contact.class_counts(radii, shear_box["specimen_particles"]),
+        "normal_stress": normal_stress_pa,
+        "shear_velocity": shear_box["shear_velocity_m_s"],
+        "max_displacement_fraction": shear_box["max_shear_displacement"],
+        "consolidation_friction": triaxial["consolidation_friction"],
+        "timestep_safety": triaxial["timestep_safety"],
+        "record_every": 200,
+        "max_consolidation_steps": 400000,
+        "curve_file": "shear.csv",
     }

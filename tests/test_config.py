@@ -52,7 +52,14 @@ def test_paper_config_holds_table3_values():
     assert config["particles"]["radius_min_m"] == 0.02344
     assert config["particles"]["radius_max_m"] == 0.03907
     assert config["contact"]["normal_stiffness_n_m"] == 1.0e6
-    assert config["contact"]["shear_stiffness_n_m"] == 1.0e3
+    # Table 3 says 1e3; the deviation to Ks/Kn = 0.25 is stated in the config and the README
+    assert config["contact"]["shear_stiffness_n_m"] == 2.5e5
+    assert "Table 3 gives Ks = 1.0e+3" in (ROOT / "config" / "paper.yaml").read_text()
+    assert config["bond"] == {"radius_multiplier": 1.0, "normal_stiffness_pa_m": 3.0e5,
+                              "shear_stiffness_pa_m": 3.0e2, "normal_strength_pa": 1.0e5,
+                              "shear_strength_pa": 1.0e3}
+    assert config["calibration"]["target"]["strength"] == {"cohesion_pa": 7065,
+                                                           "friction_angle_deg": 32}
     assert config["contact"]["friction"] == 0.3
     assert config["contact"]["tool_friction"] == 0.6
     assert config["soil"]["bulk_density_kg_m3"] == 1850

@@ -8,10 +8,11 @@ import pandas as pd
 import pytest
 
 from analysis.packing import read_dump, tabulate_bed
+from calibration.mohr import fit_envelope
+from calibration.shear_box import read_shear_curve, summarise_shear
 from calibration.triaxial import read_curve, summarise_curve
-from dempipe.contexts import fill_context, triaxial_context
-from dempipe.render import render_to
-from dempipe.runner import run_engine
+from dempipe.contexts import fill_context, shear_box_context, triaxial_context, yade_material
+from dempipe.stage import render_input, run_input
 
 pytestmark = pytest.mark.engine
 
@@ -21,13 +22,13 @@ def settled_bed(tmp_path_factory, quick):
     folder = tmp_path_factory.mktemp("fill")
     context = fill_context(quick["seed"], quick["particles"], quick["contact"], quick["soil"],
                            quick["bin"], quick["fill"])
-    render_to("liggghts/fill.in.j2", context, folder / "fill.in")
-    record = run_engine(
+    render_input("liggghts/fill.in.j2", context, folder / "fill.in")
+    record = run_input(
         "liggghts", folder / "fill.in",
-        outputs={"particles.txt": folder / "particles.txt",
-                 "settled.restart": folder / "settled.restart"},
+        outputs={"particles_file": folder / "particles.txt",
+                 "restart_file": folder / "settled.restart"},
         log_path=folder / "fill.log", provenance_path=folder / "provenance.json",
-        parameters=context, seed=quick["seed"], time_limit_s=300)
+        seed=quick["seed"], time_limit_s=300)
     summary = tabulate_bed(folder / "particles.txt", folder / "packing.json",
                            folder / "profile.csv", length=quick["bin"]["length_m"],
                            width=quick["bin"]["width_m"],
@@ -68,38 +69,88 @@ def test_time_step_is_a_small_fraction_of_the_contact_times(settled_bed):
     assert 0 < record["reported"]["timestep_hertz_fraction"] < 0.2
 
 
+def small(config, **changes):
+    """A copy of a config with some sections changed, for shorter engine runs."""
+    out = {key: dict(value) if isinstance(value, dict) else value for key, value in config.items()}
+    for section, values in changes.items():
+        out[section].update(values)
+    return out
+
+
 @pytest.fixture(scope="module")
-def triaxial_runs(tmp_path_factory, quick):
+def bonded_material(quick):
+    # strong bonds (40 x Table 3) and moderate friction: the calibrated region of the quick case
+    return yade_material(quick["particles"], quick["contact"], quick["bond"],
+                         {"friction": 0.2, "bond_strength_scale": 40.0})
+
+
+@pytest.fixture(scope="module")
+def triaxial_runs(tmp_path_factory, quick, bonded_material):
+    config = small(quick, triaxial={"max_axial_strain": 0.06})
     runs = {}
-    for pressure in quick["triaxial"]["confining_pressures_pa"]:
+    for pressure in config["triaxial"]["confining_pressures_pa"]:
         folder = tmp_path_factory.mktemp(f"triaxial{pressure:g}")
-        context = triaxial_context(quick["seed"], quick["particles"], quick["contact"],
-                                   quick["triaxial"], pressure)
-        render_to("yade/triaxial.py.j2", context, folder / "triaxial.py")
-        record = run_engine("yade", folder / "triaxial.py",
-                            outputs={"curve.csv": folder / "curve.csv"},
-                            log_path=folder / "run.log", provenance_path=folder / "prov.json",
-                            parameters=context, seed=quick["seed"], time_limit_s=300)
-        runs[pressure] = (read_curve(folder / "curve.csv"), record)
+        render_input("yade/triaxial.py.j2", triaxial_context(
+            config["seed"], config["particles"], bonded_material, config["triaxial"], pressure),
+            folder / "triaxial.py")
+        record = run_input("yade", folder / "triaxial.py",
+                           outputs={"curve_file": folder / "curve.csv",
+                                    "spheres_file": folder / "spheres.csv",
+                                    "bonds_file": folder / "bonds.csv"},
+                           log_path=folder / "run.log", provenance_path=folder / "prov.json",
+                           seed=config["seed"], time_limit_s=300)
+        runs[pressure] = (read_curve(folder / "curve.csv"), record, folder)
     return runs
 
 
 def test_axial_stress_rises_under_compression_at_constant_confinement(triaxial_runs):
-    for pressure, (curve, record) in triaxial_runs.items():
+    for pressure, (curve, record, _) in triaxial_runs.items():
         loading = curve[curve.axial_strain > 0.005]
-        assert loading.sigma3_pa.between(0.97 * pressure, 1.03 * pressure).all()
-        assert curve.sigma1_pa.iloc[0] == pytest.approx(pressure, rel=0.03)
-        assert curve.sigma1_pa.max() > 1.2 * pressure
-        assert curve.axial_strain.max() >= 0.04
+        assert loading.sigma3_pa.between(0.95 * pressure, 1.05 * pressure).all()
+        assert curve.sigma1_pa.iloc[0] == pytest.approx(pressure, rel=0.05)
+        assert curve.sigma1_pa.max() > 1.5 * pressure
+        assert curve.axial_strain.max() >= 0.06
         assert record["reported"]["inertial_number"] <= 1e-3
 
 
-def test_strength_rises_with_confinement_and_gives_a_plausible_friction_angle(triaxial_runs):
-    (low, (c_low, _)), (high, (c_high, _)) = sorted(triaxial_runs.items())[:2]
-    s_low, s_high = summarise_curve(c_low), summarise_curve(c_high)
-    assert s_high["peak_sigma1_pa"] > s_low["peak_sigma1_pa"]
-    # Friction-only spheres (no bonds yet): the Mohr-Coulomb slope through the two peaks,
-    # sigma1 = N sigma3 (+ cohesion term), must give a positive angle below 45 deg.
-    slope = (s_high["peak_sigma1_pa"] - s_low["peak_sigma1_pa"]) / (high - low)
-    phi = math.degrees(2 * math.atan(math.sqrt(slope)) - math.pi / 2)
-    assert 3 < phi < 45
+def test_bonds_form_after_consolidation_and_break_under_loading(triaxial_runs):
+    for pressure, (curve, record, folder) in triaxial_runs.items():
+        made = record["reported"]["bonds_initial"]
+        # about two bonds per sphere in a packing at 0.56 solid (coordination ~4)
+        assert made > record["particles"]
+        assert curve.intact_bonds.iloc[0] <= made
+        assert curve.intact_bonds.iloc[-1] < 0.8 * made
+        bonds = pd.read_csv(folder / "bonds.csv")
+        assert len(bonds) == made and bonds.intact.sum() == record["reported"]["bonds_final"]
+
+
+def test_strength_rises_with_confinement_and_gives_finite_friction_angle(triaxial_runs):
+    pressures = sorted(triaxial_runs)
+    peaks = [summarise_curve(triaxial_runs[p][0])["peak_sigma1_pa"] for p in pressures]
+    assert peaks[1] > peaks[0]
+    envelope = fit_envelope(pressures, peaks)
+    assert 0 < envelope.friction_angle < 60 and math.isfinite(envelope.cohesion)
+    # bonds add strength: a positive intercept of the Coulomb line
+    assert envelope.cohesion > 0
+
+
+def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_material):
+    config = small(quick, shear_box={"max_shear_displacement": 0.05})
+    peaks = {}
+    for stress in config["shear_box"]["normal_stresses_pa"]:
+        folder = tmp_path / f"s{stress:g}"
+        render_input("yade/shear_box.py.j2", shear_box_context(
+            config["seed"], config["particles"], bonded_material, config["shear_box"],
+            config["triaxial"], stress), folder / "shear_box.py")
+        record = run_input("yade", folder / "shear_box.py",
+                           outputs={"curve_file": folder / "shear.csv"},
+                           log_path=folder / "run.log", provenance_path=folder / "prov.json",
+                           seed=config["seed"], time_limit_s=300)
+        curve = read_shear_curve(folder / "shear.csv")
+        summary = summarise_shear(curve, stress)
+        # the servo holds the lid's force: normal stress on the shrinking area stays near target
+        assert curve.normal_stress_pa.median() == pytest.approx(stress, rel=0.15)
+        assert summary["bonds_final"] < summary["bonds_initial"] == record["reported"]["bonds_initial"]
+        peaks[stress] = summary["peak_tau_pa"]
+    low, high = sorted(peaks)
+    assert 0 < peaks[low] < peaks[high]

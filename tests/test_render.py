@@ -8,7 +8,8 @@ import re
 
 import pytest
 
-from dempipe.contexts import fill_context, liggghts_seeds, triaxial_context
+from dempipe.contexts import (fill_context, initial_micro, liggghts_seeds, shear_box_context,
+                              triaxial_context, yade_material)
 from dempipe.render import RenderError, render, render_to
 from tests.conftest import ROOT
 
@@ -30,9 +31,20 @@ def fill_deck(config):
         config["fill"]))
 
 
+def material(config):
+    return yade_material(config["particles"], config["contact"], config["bond"],
+                         initial_micro(config["contact"]))
+
+
 def triaxial_script(config, pressure):
     return render("yade/triaxial.py.j2", triaxial_context(
-        config["seed"], config["particles"], config["contact"], config["triaxial"], pressure))
+        config["seed"], config["particles"], material(config), config["triaxial"], pressure))
+
+
+def shear_box_script(config, stress):
+    return render("yade/shear_box.py.j2", shear_box_context(
+        config["seed"], config["particles"], material(config), config["shear_box"],
+        config["triaxial"], stress))
 
 
 def check_golden(name, text):
@@ -51,14 +63,26 @@ def test_triaxial_script_matches_golden(quick):
     check_golden("triaxial_quick.py", triaxial_script(quick, 10000.0))
 
 
+def test_shear_box_script_matches_golden(quick):
+    check_golden("shear_box_quick.py", shear_box_script(quick, 10000.0))
+
+
 def test_fill_deck_uses_only_known_commands(quick):
     for line in fill_deck(quick).splitlines():
         if line.strip() and not line.startswith("#"):
             assert line.split()[0] in LIGGGHTS_COMMANDS, line
 
 
-def test_triaxial_script_is_python(quick):
+def test_yade_scripts_are_python(quick):
     compile(triaxial_script(quick, 10000.0), "triaxial.py", "exec")
+    compile(shear_box_script(quick, 10000.0), "shear_box.py", "exec")
+
+
+def test_yade_bond_strength_follows_the_pfc_mapping(quick):
+    script = triaxial_script(quick, 10000.0)
+    # pb_nstren 1e5 Pa, pb_rad 1: YADE normalCohesion = pi * 1e5
+    assert f"normalCohesion={math.pi * 1e5!r}" in script
+    assert f"shearCohesion={math.pi * 1e3!r}" in script
 
 
 def test_fill_deck_has_one_template_per_size_class(quick):

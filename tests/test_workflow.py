@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import yaml
 
@@ -34,7 +35,7 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure(tmp_path):
     assert "results/paper/summary.json" in text
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
     for pressure in paper["triaxial"]["confining_pressures_pa"]:
-        assert f"results/paper/triaxial/sigma3_pa~{pressure}/curve.csv" in text
+        assert f"results/paper/calibration/iter0/sigma3_pa~{pressure}/curve.csv" in text
 
 
 @pytest.mark.parametrize("change, message", [
@@ -64,14 +65,24 @@ def test_quick_dag_end_to_end(tmp_path):
     bed = summary["soil_bin"]
     assert 0.36 < bed["porosity"] < 0.5 and 100 < bed["particles"]
     assert 1500 < bed["bulk_density_kg_m3"] < 2000
-    strength = summary["triaxial"]
-    assert [row["confining_pressure_pa"] for row in strength] == [10000, 40000]
-    assert all(row["peak_sigma1_pa"] > 1.2 * row["confining_pressure_pa"] for row in strength)
-    assert strength[1]["peak_sigma1_pa"] > strength[0]["peak_sigma1_pa"]
+    # The calibration loop, run for real, reaches the paper's soil within its tolerance.
+    cal = summary["calibration"]
+    assert cal["converged"] and cal["iterations"] <= 6
+    assert cal["yade_cohesion_pa"] == pytest.approx(7065, rel=0.10)
+    assert cal["yade_friction_angle_deg"] == pytest.approx(32, abs=1.0)
+    assert 0 < cal["shear_box_friction_angle_deg"] < 90
+    history = pd.read_csv(out / "calibration" / "history.csv")
+    assert len(history) == cal["iterations"] and history.converged.iloc[-1]
+    assert "| iteration | friction |" in (out / "calibration" / "history.md").read_text()
+    material = json.loads((out / "calibration" / "material.json").read_text())
+    assert material["yade"]["normal_cohesion"] > 0 and material["micro"] == cal["micro"]
+    for name, path in summary["figures"].items():
+        png = out / path
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000, name
     assert summary["engines"] == {"liggghts": "LIGGGHTS-PUBLIC 3.8.0", "yade": "2023.02a"}
     for stage in summary["performance"].values():
         assert stage["particle_steps_per_s"] > 1e4 and stage["wall_time_s"] > 0
-    for folder in (out / "soil_bin", out / "triaxial"):
+    for folder in (out / "soil_bin", out / "calibration", out / "shear_box"):
         assert not [p for p in folder.rglob(".*-run-*")], "staging folders left behind"
     # A second run has nothing to do.
     again = snakemake("--cores", "2", "--configfile", str(config), "--directory", str(tmp_path), "-n")

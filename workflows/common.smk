@@ -1,11 +1,14 @@
 # Config loading and validation (before any job starts), output naming, input functions.
+import json
 import sys
 from pathlib import Path
 
 sys.path.insert(0, workflow.basedir)
 
+from calibration.iteration import chosen_iteration_dir
+from calibration.loop import Settings
+from calibration.targets import resolve_target
 from dempipe.config import config_name, read_yaml, validate_config
-from dempipe.contexts import triaxial_context
 from dempipe.naming import run_name
 
 # Each config file stands alone: without --configfile the paper's case is read, and a given
@@ -18,47 +21,99 @@ else:
 CFG = validate_config(dict(config), source=str(CONFIG_FILE))
 OUT = f"results/{config_name(CONFIG_FILE)}"
 TIME_LIMIT_S = CFG["engines"]["time_limit_s"]
+RUNTIME_MIN = max(1, int(TIME_LIMIT_S // 60))
+TARGET = resolve_target(CFG["calibration"]["target"])
+SETTINGS = Settings.from_config(CFG["calibration"])
 
-# Triaxial runs are named by their confining pressure; the name maps back to the number.
-PRESSURES = {
-    run_name(sigma3_pa=p): p for p in CFG["triaxial"]["confining_pressures_pa"]
+# Runs are named by the parameter that makes them; the name maps back to the number.
+PRESSURES = {run_name(sigma3_pa=p): p for p in CFG["triaxial"]["confining_pressures_pa"]}
+NORMAL_STRESSES = {run_name(sigma_n_pa=s): s for s in CFG["shear_box"]["normal_stresses_pa"]}
+
+
+FIGURES = {
+    name: f"{OUT}/figures/{name}.png"
+    for name in ("fig05_shear_box", "fig06_stress_strain", "fig07_specimen_bonds", "fig08_mohr_circles")
 }
 
 
 wildcard_constraints:
     pressure="|".join(PRESSURES),
+    stress="|".join(NORMAL_STRESSES),
+    iteration=r"\d+",
 
 
 def final_outputs():
-    return [f"{OUT}/summary.json"]
+    # The bin and the calibration are independent: asking for both lets them run side by side
+    # before the summary, which waits for the calibration's checkpoints.
+    return [
+        f"{OUT}/soil_bin/packing.json",
+        f"{OUT}/calibration/material.json",
+        *FIGURES.values(),
+        f"{OUT}/summary.json",
+    ]
 
 
-def triaxial_summaries(wildcards):
-    return [f"{OUT}/triaxial/{name}/summary.json" for name in PRESSURES]
+def iteration_dir(n):
+    return f"{OUT}/calibration/iter{n}"
 
 
-def triaxial_params(wildcards):
-    return triaxial_context(
-        CFG["seed"],
-        CFG["particles"],
-        CFG["contact"],
-        CFG["triaxial"],
-        PRESSURES[wildcards.pressure],
-    )
+def iteration_summaries(wildcards):
+    return [f"{iteration_dir(wildcards.iteration)}/{p}/summary.json" for p in PRESSURES]
 
 
-def summary_provenance(wildcards):
-    """Provenance records by stage name, for the performance part of the summary."""
-    records = {"fill_bin": rules.fill_bin.output.provenance}
-    records.update(
-        {f"triaxial {name}": f"{OUT}/triaxial/{name}/provenance.json" for name in PRESSURES}
-    )
+def previous_fits(wildcards):
+    return [f"{iteration_dir(n)}/fit.json" for n in range(int(wildcards.iteration))]
+
+
+def calibration_fits(wildcards):
+    """Fits of iterations 0, 1, ... up to the first converged one or the iteration limit.
+
+    Each fit is a checkpoint: the next iteration is planned only once this one is judged.
+    """
+    fits = []
+    for n in range(CFG["calibration"]["max_iterations"]):
+        path = checkpoints.calibration_fit.get(iteration=str(n)).output.fit
+        fits.append(path)
+        with open(path, encoding="utf-8") as fh:
+            if json.load(fh)["converged"]:
+                break
+    return fits
+
+
+CALIBRATION_DIR = f"{OUT}/calibration"
+
+
+def shear_curves(wildcards):
+    return {name: f"{OUT}/shear_box/{name}/shear.csv" for name in NORMAL_STRESSES}
+
+
+def shear_curves_by_stress():
+    return {s: f"{OUT}/shear_box/{name}/shear.csv" for name, s in NORMAL_STRESSES.items()}
+
+
+def chosen_curves(material_path):
+    """Triaxial curves of the chosen calibration iteration, by confining pressure."""
+    chosen = chosen_iteration_dir(material_path, CALIBRATION_DIR)
+    return {p: chosen / name / "curve.csv" for name, p in PRESSURES.items()}
+
+
+def provenance_records(wildcards):
+    """Provenance of every engine run, keyed by stage name, for the summary's performance part."""
+    records = {"fill_bin": f"{OUT}/soil_bin/fill.provenance.json"}
+    for fit in calibration_fits(wildcards):
+        folder = Path(fit).parent
+        for name in PRESSURES:
+            records[f"triaxial {folder.name} {name}"] = str(folder / name / "provenance.json")
+    for name in NORMAL_STRESSES:
+        records[f"shear box {name}"] = f"{OUT}/shear_box/{name}/provenance.json"
     return records
 
 
 def summary_inputs(wildcards):
     return {
         "packing": rules.bin_packing.output.summary,
-        "strength": rules.triaxial_table.output.table,
-        **summary_provenance(wildcards),
+        "material": rules.calibration_result.output.material,
+        "shear_fit": rules.shear_box_fit.output.fit,
+        **FIGURES,
+        **provenance_records(wildcards),
     }

@@ -1,34 +1,32 @@
 # Soil bin: render the LIGGGHTS fill deck, settle the bed, measure its packing.
 from analysis.packing import tabulate_bed
 from dempipe.contexts import fill_context
-from dempipe.render import render_to
-from dempipe.runner import run_engine
-
-FILL_CONTEXT = fill_context(
-    CFG["seed"], CFG["particles"], CFG["contact"], CFG["soil"], CFG["bin"], CFG["fill"]
-)
+from dempipe.stage import render_input, run_input
 
 
 rule render_fill:
     output:
         deck=f"{OUT}/soil_bin/fill.in",
+        context=f"{OUT}/soil_bin/fill.in.context.json",
     params:
-        context=FILL_CONTEXT,
+        context=fill_context(
+            CFG["seed"], CFG["particles"], CFG["contact"], CFG["soil"], CFG["bin"], CFG["fill"]
+        ),
     log:
         f"{OUT}/logs/render_fill.log",
     run:
-        render_to("liggghts/fill.in.j2", params.context, output.deck)
+        render_input("liggghts/fill.in.j2", params.context, output.deck)
 
 
 rule fill_bin:
     input:
         deck=rules.render_fill.output.deck,
+        context=rules.render_fill.output.context,
     output:
         particles=f"{OUT}/soil_bin/particles.txt",
         restart=f"{OUT}/soil_bin/settled.restart",
         provenance=f"{OUT}/soil_bin/fill.provenance.json",
     params:
-        context=FILL_CONTEXT,
         seed=CFG["seed"],
         ranks=CFG["engines"]["liggghts_ranks"],
     log:
@@ -36,20 +34,16 @@ rule fill_bin:
     benchmark:
         f"{OUT}/benchmarks/fill_bin.tsv"
     resources:
-        runtime=max(1, int(TIME_LIMIT_S // 60)),
+        runtime=RUNTIME_MIN,
         mem_mb=2000,
         tasks=CFG["engines"]["liggghts_ranks"],
     run:
-        run_engine(
+        run_input(
             "liggghts",
             input.deck,
-            outputs={
-                params.context["particles_file"]: output.particles,
-                params.context["restart_file"]: output.restart,
-            },
+            outputs={"particles_file": output.particles, "restart_file": output.restart},
             log_path=log[0],
             provenance_path=output.provenance,
-            parameters=params.context,
             seed=params.seed,
             time_limit_s=TIME_LIMIT_S,
             ranks=params.ranks,

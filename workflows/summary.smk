@@ -16,6 +16,8 @@ rule summary:
             output.summary,
             config_name=params.config_name,
             packing_path=input.packing,
-            strength_path=input.strength,
-            provenance_paths={k: input[k] for k in summary_provenance(wildcards)},
+            material_path=input.material,
+            shear_fit_path=input.shear_fit,
+            figure_paths={name: input[name] for name in FIGURES},
+            provenance_paths={k: input[k] for k in provenance_records(wildcards)},
         )

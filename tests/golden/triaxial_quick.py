@@ -1,37 +1,61 @@
-# Triaxial compression in YADE: isotropic consolidation at sigma3 by six walls, then
-# strain-controlled axial loading along y. Rendered by dempipe.contexts.triaxial_context.
-# Runs as `yade -n -x` under Debian's Python: imports only yade, numpy and the standard library.
+# Triaxial compression of a bonded sphere packing in YADE: isotropic consolidation at sigma3 by
+# six walls, cohesive bonds made once at every contact, then strain-controlled axial loading
+# along y at constant sigma3. Rendered by dempipe.contexts.triaxial_context.
+# Runs as `yade -n -x` under Debian's Python: imports only yade and the standard library.
 import csv
 import math
-
-import numpy as np
-from yade import pack
+import random
 
 SEED = 1
-PARTICLES = 150
-RADIUS_MIN, RADIUS_MAX = 0.02344, 0.03907
+CLASS_RADII = [0.02344, 0.03907, ]
+CLASS_COUNTS = [123, 27, ]
 SIGMA3 = 10000.0
 STRAIN_RATE = 0.025
-MAX_STRAIN = 0.04
+MAX_STRAIN = 0.15
 DENSITY = 3080
 RECORD_EVERY = 200
 
-O.materials.append(FrictMat(young=31994880.81906895, poisson=0.001,
-                            frictionAngle=math.atan(0.3), density=DENSITY, label="soil"))
-O.materials.append(FrictMat(young=31994880.81906895, poisson=0.001, frictionAngle=0,
-                            density=0, label="walls"))
+# Bonds (CohFrictPhys) are made only on command, after consolidation; walls never bond.
+O.materials.append(CohFrictMat(
+    young=31994880.81906895, poisson=0.25, frictionAngle=math.atan(0.0),
+    density=DENSITY, isCohesive=True, normalCohesion=314159.2653589793,
+    shearCohesion=3141.592653589793, momentRotationLaw=True, etaRoll=0.3,
+    alphaKr=2.0, fragile=True, label="soil"))
+O.materials.append(CohFrictMat(
+    young=31994880.81906895, poisson=0.25, frictionAngle=0, density=0, isCohesive=False,
+    momentRotationLaw=False, label="walls"))
 
-# A loose cloud (about a quarter solid) in a cube sized for the requested particle count.
-r_mean = 0.5 * (RADIUS_MIN + RADIUS_MAX)
-mean_volume = 4.0 / 3.0 * math.pi * r_mean**3 * (1 + (RADIUS_MAX - RADIUS_MIN)**2 / (4 * r_mean**2))
-side = (PARTICLES * mean_volume / 0.25) ** (1.0 / 3.0)
-lower, upper = Vector3(0, 0, 0), Vector3(side, side, side)
-walls = aabbWalls([lower, upper], thickness=0, material="walls")
-wall_ids = O.bodies.append(walls)
-cloud = pack.SpherePack()
-cloud.makeCloud(lower, upper, rMean=r_mean, rRelFuzz=(RADIUS_MAX - RADIUS_MIN) / (2 * r_mean),
-                num=PARTICLES, seed=SEED)
-cloud.toSimulation(material="soil")
+def loose_cloud(size, radii, counts, seed):
+    """Random non-overlapping spheres in the box [0, size]: counts[i] of radius radii[i].
+
+    Random sequential addition, largest first, with a hash grid of cells one largest diameter
+    wide, so each new sphere is checked only against its neighbours.
+    """
+    rng = random.Random(seed)
+    cell = 2 * max(radii)
+    grid, placed = {}, []
+    for radius, count in sorted(zip(radii, counts), reverse=True):
+        for _ in range(count):
+            for _attempt in range(100000):
+                c = [rng.uniform(radius, s - radius) for s in size]
+                key = tuple(int(x // cell) for x in c)
+                near = (placed[j] for dx in (-1, 0, 1) for dy in (-1, 0, 1) for dz in (-1, 0, 1)
+                        for j in grid.get((key[0] + dx, key[1] + dy, key[2] + dz), ()))
+                if all(sum((a - b) ** 2 for a, b in zip(c, p)) >= (radius + r) ** 2 for p, r in near):
+                    break
+            else:
+                raise RuntimeError("no room for another sphere of radius %g" % radius)
+            grid.setdefault(key, []).append(len(placed))
+            placed.append((c, radius))
+    return [(Vector3(*c), r) for c, r in placed]
+
+# A loose cloud, a quarter solid, in a cube sized for the requested spheres.
+solid = sum(n * 4.0 / 3.0 * math.pi * r**3 for r, n in zip(CLASS_RADII, CLASS_COUNTS))
+side = (solid / 0.25) ** (1.0 / 3.0)
+O.bodies.append(aabbWalls([Vector3(0, 0, 0), Vector3(side, side, side)], thickness=0,
+                          material="walls"))
+for centre, radius in loose_cloud((side, side, side), CLASS_RADII, CLASS_COUNTS, SEED):
+    O.bodies.append(sphere(centre, radius, material="soil"))
 spheres = [b for b in O.bodies if isinstance(b.shape, Sphere)]
 
 triax = TriaxialStressController(thickness=0, stressMask=7, internalCompaction=False,
@@ -40,9 +64,12 @@ O.engines = [
     ForceResetter(),
     InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()]),
     InteractionLoop(
-        [Ig2_Sphere_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()],
-        [Ip2_FrictMat_FrictMat_FrictPhys()],
-        [Law2_ScGeom_FrictPhys_CundallStrack()],
+        [Ig2_Sphere_Sphere_ScGeom6D(), Ig2_Box_Sphere_ScGeom6D()],
+        [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=False,
+                                                  setCohesionOnNewContacts=False,
+                                                  label="cohesion")],
+        [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True,
+                                                    always_use_moment_law=True)],
     ),
     triax,
     NewtonIntegrator(damping=0.3),
@@ -51,9 +78,9 @@ O.dt = 0.5 * PWaveTimeStep()
 
 
 def stresses():
-    """Principal stresses, compression positive: sigma1 on the y walls, sigma3 the mean of x and z.
+    """(sigma1, sigma3), compression positive: sigma1 on the y walls, sigma3 the mean of x, z.
 
-    triax.stress(i) is the stress on wall i, compression negative on every wall of a pair.
+    triax.stress(i) is the stress on wall i, compression negative on both walls of a pair.
     """
     sx = -0.5 * (triax.stress(triax.wall_left_id)[0] + triax.stress(triax.wall_right_id)[0])
     sy = -0.5 * (triax.stress(triax.wall_bottom_id)[1] + triax.stress(triax.wall_top_id)[1])
@@ -61,55 +88,82 @@ def stresses():
     return sy, 0.5 * (sx + sz)
 
 
+def bonded_pairs():
+    return [(i.id1, i.id2) for i in O.interactions
+            if i.isReal and isinstance(i.phys, CohFrictPhys) and i.phys.cohesionBroken is False]
+
+
 # Consolidation: walls servo to sigma3 until the sample is in equilibrium at that stress.
 while True:
     O.run(500, True)
     s1, s3 = stresses()
-    if unbalancedForce() < 0.01 and abs(s1 - SIGMA3) < 0.01 * SIGMA3 and abs(s3 - SIGMA3) < 0.01 * SIGMA3:
+    if (unbalancedForce() < 0.01 and abs(s1 - SIGMA3) < 0.01 * SIGMA3
+            and abs(s3 - SIGMA3) < 0.01 * SIGMA3):
         break
-    if O.iter > 200000:
-        raise RuntimeError("consolidation did not reach sigma3 within 200000 steps")
-consolidation_steps = O.iter
-porosity0 = triax.porosity
-print("DEMPIPE consolidation_steps %d" % consolidation_steps)
-print("DEMPIPE porosity_consolidated %.6g" % porosity0)
+    if O.iter > 400000:
+        raise RuntimeError("consolidation did not reach sigma3 in %d steps" % O.iter)
+print("DEMPIPE consolidation_steps %d" % O.iter)
+print("DEMPIPE porosity_consolidated %.6g" % triax.porosity)
 
-# Axial loading: strains count from the consolidated sample, not from the loose cloud.
-triax.height0, triax.width0, triax.depth0 = triax.height, triax.width, triax.depth
+# The packing is made with consolidation_friction (a lower value makes it denser); the test
+# itself runs with the calibrated friction, on existing contacts and new ones alike.
+setContactFriction(math.atan(0.3))
+
+# Bond every sphere-sphere contact once; later contacts stay frictional.
+cohesion.setCohesionNow = True
+O.step()
+initial_bonds = bonded_pairs()
+print("DEMPIPE bonds_initial %d" % len(initial_bonds))
+
+# Axial loading along y. Strains are computed here from the wall positions, counted from the
+# consolidated, bonded sample.
 triax.stressMask = 5
 triax.goal2 = -STRAIN_RATE
 triax.goal1 = triax.goal3 = -SIGMA3
-mean_diameter = 2 * np.mean([b.shape.radius for b in spheres])
+height0 = triax.height
+volume0 = triax.height * triax.width * triax.depth
+mean_diameter = 2 * sum(b.shape.radius for b in spheres) / len(spheres)
 print("DEMPIPE inertial_number %.6g" % (STRAIN_RATE * mean_diameter * math.sqrt(DENSITY / SIGMA3)))
 
 rows = []
-volume0 = triax.height0 * triax.width0 * triax.depth0
 
 
 def record():
     s1, s3 = stresses()
-    strain = -triax.strain[1]
-    volume = triax.height * triax.width * triax.depth
-    rows.append((strain, s1, s3, s1 - s3, 1 - volume / volume0, triax.porosity, unbalancedForce()))
+    strain = 1 - triax.height / height0
+    volumetric = 1 - triax.height * triax.width * triax.depth / volume0
+    rows.append((strain, s1, s3, s1 - s3, volumetric, triax.porosity, len(bonded_pairs()),
+                 unbalancedForce()))
     print("DEMPIPE progress %.4f" % min(1.0, strain / MAX_STRAIN))
     if strain >= MAX_STRAIN:
         O.pause()
 
 
 O.engines = O.engines + [PyRunner(iterPeriod=RECORD_EVERY, command="record()")]
-start_iter = O.iter
+loading_start = O.iter
 O.run()
 O.wait()
 
 with open("curve.csv", "w", newline="") as fh:
     writer = csv.writer(fh)
     writer.writerow(["axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
-                     "porosity", "unbalanced_force"])
+                     "porosity", "intact_bonds", "unbalanced_force"])
     writer.writerows(("%.8g" % v for v in row) for row in rows)
+
+# The specimen after loading, for its picture: spheres, and every initial bond with its state.
+intact = set(bonded_pairs())
+with open("spheres.csv", "w", newline="") as fh:
+    writer = csv.writer(fh)
+    writer.writerow(["id", "x_m", "y_m", "z_m", "radius_m"])
+    writer.writerows([b.id] + ["%.6g" % v for v in (*b.state.pos, b.shape.radius)] for b in spheres)
+with open("bonds.csv", "w", newline="") as fh:
+    writer = csv.writer(fh)
+    writer.writerow(["id1", "id2", "intact"])
+    writer.writerows((a, b, int((a, b) in intact)) for a, b in initial_bonds)
 
 print("DEMPIPE particles %d" % len(spheres))
 print("DEMPIPE steps %d" % O.iter)
-print("DEMPIPE loading_steps %d" % (O.iter - start_iter))
+print("DEMPIPE loading_steps %d" % (O.iter - loading_start))
 print("DEMPIPE timestep_s %.6g" % O.dt)
-print("DEMPIPE peak_sigma1_pa %.8g" % max(r[1] for r in rows))
+print("DEMPIPE bonds_final %d" % len(intact))
 print("DEMPIPE done")

@@ -1,0 +1,140 @@
+"""Calibration figures (the paper's Figs. 5-8), drawn from the tables on disk.
+
+Each function reads CSV/JSON files and writes one PNG; nothing is plotted from memory.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from calibration.mohr import mohr_circle  # noqa: E402
+
+
+def _read_json(path) -> dict:
+    with open(path, encoding="utf-8") as fh:
+        return json.load(fh)
+
+
+def _save(fig, out) -> None:
+    """Save atomically: a figure is either complete or absent."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.part.png")
+    fig.savefig(tmp, dpi=130, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(tmp, out)
+
+
+def _kpa(values):
+    return np.asarray(values) / 1e3
+
+
+def plot_stress_strain(triaxial_curves: dict[float, str], shear_curves: dict[float, str],
+                       out) -> None:
+    """Fig. 6: axial and confining stress and deviator vs axial strain; shear box beside it."""
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for (pressure, path), colour in zip(sorted(triaxial_curves.items()), plt.cm.viridis(
+            np.linspace(0, 0.85, len(triaxial_curves)))):
+        curve = pd.read_csv(path)
+        label = f"$\\sigma_3$ = {pressure / 1e3:g} kPa"
+        left.plot(100 * curve.axial_strain, _kpa(curve.sigma1_pa), color=colour, label=label + r", $\sigma_1$")
+        left.plot(100 * curve.axial_strain, _kpa(curve.deviator_pa), color=colour, ls="--",
+                  label=label + ", q")
+        left.plot(100 * curve.axial_strain, _kpa(curve.sigma3_pa), color=colour, ls=":")
+    left.set(xlabel="axial strain (%)", ylabel="stress (kPa)",
+             title="Triaxial: $\\sigma_1$ (solid), q (dashed), $\\sigma_3$ (dotted)")
+    left.legend(fontsize=7)
+    for (stress, path), colour in zip(sorted(shear_curves.items()), plt.cm.plasma(
+            np.linspace(0, 0.8, len(shear_curves)))):
+        curve = pd.read_csv(path)
+        right.plot(1e3 * curve.shear_displacement_m, _kpa(curve.tau_pa), color=colour,
+                   label=f"$\\sigma_n$ = {stress / 1e3:g} kPa")
+    right.set(xlabel="shear displacement (mm)", ylabel="shear stress $\\tau$ (kPa)",
+              title="Direct shear box")
+    right.legend(fontsize=7)
+    _save(fig, out)
+
+
+def plot_mohr(strength_path, fit_path, shear_fit_path, out) -> None:
+    """Fig. 8: Mohr circles at failure with the fitted Coulomb line; shear-box line beside it."""
+    strength, fit, shear = pd.read_csv(strength_path), _read_json(fit_path), _read_json(shear_fit_path)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for row in strength.itertuples():
+        sigma, tau = mohr_circle(row.confining_pressure_pa, row.peak_sigma1_pa)
+        ax.plot(_kpa(sigma), _kpa(tau), color="0.3", lw=1)
+    top = strength.peak_sigma1_pa.max() * 1.05
+    sigma = np.linspace(0, top, 50)
+    for envelope, style, name in ((fit, "-", "triaxial"), (shear, "--", "shear box")):
+        tau = envelope["cohesion_pa"] + sigma * math.tan(math.radians(envelope["friction_angle_deg"]))
+        ax.plot(_kpa(sigma), _kpa(tau), style, label=(
+            f"{name}: c = {envelope['cohesion_pa']:.0f} Pa, "
+            f"$\\varphi$ = {envelope['friction_angle_deg']:.1f}°"))
+    ax.set(xlabel="normal stress $\\sigma$ (kPa)", ylabel="shear stress $\\tau$ (kPa)",
+           title=(f"Mohr circles at peak and Coulomb line (target c = "
+                  f"{fit['target_cohesion_pa']:.0f} Pa, $\\varphi$ = {fit['target_friction_angle_deg']:g}°)"),
+           xlim=(0, _kpa(top)), ylim=(0, None), aspect="equal")
+    ax.legend(fontsize=8, loc="upper left")
+    _save(fig, out)
+
+
+def plot_shear_box(shear_curves: dict[float, str], table_path, fit_path, out) -> None:
+    """Fig. 5: shear stress vs displacement per normal stress, and the tau-sigma line."""
+    table, fit = pd.read_csv(table_path), _read_json(fit_path)
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for stress, path in sorted(shear_curves.items()):
+        curve = pd.read_csv(path)
+        left.plot(1e3 * curve.shear_displacement_m, _kpa(curve.tau_pa), label=f"{stress / 1e3:g} kPa")
+    left.set(xlabel="shear displacement (mm)", ylabel="$\\tau$ (kPa)", title="Shear stress")
+    left.legend(title="$\\sigma_n$", fontsize=8)
+    right.plot(_kpa(table.normal_stress_at_peak_pa), _kpa(table.peak_tau_pa), "o", label="peaks")
+    sigma = np.linspace(0, table.normal_stress_at_peak_pa.max() * 1.1, 20)
+    right.plot(_kpa(sigma), _kpa(fit["cohesion_pa"] + sigma * math.tan(math.radians(fit["friction_angle_deg"]))),
+               label=f"c = {fit['cohesion_pa']:.0f} Pa, $\\varphi$ = {fit['friction_angle_deg']:.1f}°")
+    right.set(xlabel="normal stress (kPa)", ylabel="peak $\\tau$ (kPa)", title="Coulomb line",
+              xlim=(0, None), ylim=(0, None))
+    right.legend(fontsize=8)
+    _save(fig, out)
+
+
+def render_specimen(spheres_path, bonds_path, out) -> None:
+    """Fig. 7: the triaxial specimen after loading, bonds intact (green) and broken (red)."""
+    import pyvista as pv  # loads VTK: only this figure needs it
+
+    pv.OFF_SCREEN = True
+    spheres, bonds = pd.read_csv(spheres_path), pd.read_csv(bonds_path)
+    centres = spheres.set_index("id")[["x_m", "y_m", "z_m"]]
+    cloud = pv.PolyData(spheres[["x_m", "y_m", "z_m"]].to_numpy())
+    cloud["radius"] = spheres.radius_m.to_numpy()
+    balls = cloud.glyph(geom=pv.Sphere(radius=1.0, theta_resolution=12, phi_resolution=12),
+                        scale="radius", orient=False)
+    plotter = pv.Plotter(off_screen=True, window_size=(900, 800))
+    plotter.add_mesh(balls, color="tan", opacity=0.25)
+    known = bonds[bonds.id1.isin(centres.index) & bonds.id2.isin(centres.index)]
+    for intact, colour, name in ((1, "green", "intact"), (0, "red", "broken")):
+        chosen = known[known.intact == intact]
+        if chosen.empty:
+            continue
+        points = np.vstack([centres.loc[chosen.id1].to_numpy(), centres.loc[chosen.id2].to_numpy()])
+        count = len(chosen)
+        lines = np.column_stack([np.full(count, 2), np.arange(count), np.arange(count) + count]).ravel()
+        plotter.add_mesh(pv.PolyData(points, lines=lines), color=colour, line_width=3,
+                         label=f"{name} bonds ({count})")
+    plotter.add_legend(bcolor="white", size=(0.38, 0.12), loc="lower right")
+    plotter.add_text("Triaxial specimen after loading (axis y)", font_size=10)
+    plotter.camera_position = "iso"
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.part.png")
+    plotter.screenshot(str(tmp))
+    plotter.close()
+    os.replace(tmp, out)

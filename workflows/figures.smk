@@ -1,0 +1,71 @@
+# Calibration figures (paper Figs. 5-8), drawn from the tables on disk.
+from calibration.figures import plot_mohr, plot_shear_box, plot_stress_strain, render_specimen
+
+
+rule figure_stress_strain:
+    input:
+        material=rules.calibration_result.output.material,
+        shear=lambda wildcards: list(shear_curves(wildcards).values()),
+    output:
+        report(
+            f"{OUT}/figures/fig06_stress_strain.png",
+            caption="report/fig06_stress_strain.rst",
+            category="Calibration",
+        ),
+    log:
+        f"{OUT}/logs/figure_stress_strain.log",
+    run:
+        plot_stress_strain(chosen_curves(input.material), shear_curves_by_stress(), output[0])
+
+
+rule figure_mohr:
+    input:
+        material=rules.calibration_result.output.material,
+        shear_fit=rules.shear_box_fit.output.fit,
+    output:
+        report(
+            f"{OUT}/figures/fig08_mohr_circles.png",
+            caption="report/fig08_mohr_circles.rst",
+            category="Calibration",
+        ),
+    log:
+        f"{OUT}/logs/figure_mohr.log",
+    run:
+        chosen = chosen_iteration_dir(input.material, CALIBRATION_DIR)
+        plot_mohr(chosen / "strength.csv", chosen / "fit.json", input.shear_fit, output[0])
+
+
+rule figure_shear_box:
+    input:
+        unpack(shear_curves),
+        table=rules.shear_box_fit.output.table,
+        fit=rules.shear_box_fit.output.fit,
+    output:
+        report(
+            f"{OUT}/figures/fig05_shear_box.png",
+            caption="report/fig05_shear_box.rst",
+            category="Calibration",
+        ),
+    log:
+        f"{OUT}/logs/figure_shear_box.log",
+    run:
+        plot_shear_box(shear_curves_by_stress(), input.table, input.fit, output[0])
+
+
+rule figure_specimen:
+    input:
+        material=rules.calibration_result.output.material,
+    output:
+        report(
+            f"{OUT}/figures/fig07_specimen_bonds.png",
+            caption="report/fig07_specimen_bonds.rst",
+            category="Calibration",
+        ),
+    params:
+        # the highest confining pressure: the most bonds break there
+        pressure=list(PRESSURES)[-1],
+    log:
+        f"{OUT}/logs/figure_specimen.log",
+    run:
+        chosen = chosen_iteration_dir(input.material, CALIBRATION_DIR) / params.pressure
+        render_specimen(chosen / "spheres.csv", chosen / "bonds.csv", output[0])
