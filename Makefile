@@ -4,7 +4,7 @@ CONFIG ?= config/paper.yaml
 CORES ?= all
 VENV := .venv
 
-.PHONY: setup reproduce test lint dry-run clean
+.PHONY: setup reproduce test lint dry-run clean bench
 
 setup:
 	@bash scripts/setup.sh
@@ -23,3 +23,6 @@ lint: setup
 
 clean:
 	rm -rf results .snakemake
+
+bench: setup
+	$(VENV)/bin/python -m bench

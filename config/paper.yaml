@@ -70,6 +70,22 @@ calibration:
   cohesion_tolerance_fraction: 0.1
   max_iterations: 8
 
+tool:                             # parametric duck-foot sweep (meshes/sweep.py); or give cad: {file: ...}
+  geometry:
+    rake_deg: 15                  # the paper's validation tool (beta = 15 deg, Fig. 12)
+    wing_span_m: 0.30
+    wing_angle_deg: 70
+    wing_chord_m: 0.08
+    thickness_m: 0.008
+    shank_width_m: 0.04
+    shank_thickness_m: 0.025
+    shank_height_m: 0.60
+    shank_rake_deg: 10
+
+study:
+  rake_deg: [5, 10, 15, 20, 25, 30]
+  depth_m: [0.12, 0.20]
+
 engines:
   yade_threads: 1
   liggghts_ranks: 1

@@ -63,5 +63,21 @@ calibration:
   cohesion_tolerance_fraction: 0.1
   max_iterations: 6
 
+tool:
+  geometry:
+    rake_deg: 15
+    wing_span_m: 0.20
+    wing_angle_deg: 70
+    wing_chord_m: 0.06
+    thickness_m: 0.008
+    shank_width_m: 0.04
+    shank_thickness_m: 0.025
+    shank_height_m: 0.40
+    shank_rake_deg: 10
+
+study:
+  rake_deg: [10, 25]
+  depth_m: [0.08, 0.14]
+
 engines:
   time_limit_s: 600

@@ -7,7 +7,8 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: DEM tillage workflow configuration
 type: object
 additionalProperties: false
-required: [seed, particles, contact, bond, soil, bin, fill, triaxial, shear_box, calibration, engines]
+required: [seed, particles, contact, bond, soil, bin, fill, triaxial, shear_box, calibration, tool,
+           study, engines]
 properties:
   seed:
     description: Master random seed; every engine seed is derived from it.
@@ -227,6 +228,77 @@ properties:
       friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
       bond_strength_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4}
       bond_strength_scale_max: {type: number, minimum: 1, maximum: 1.0e+6, default: 1.0e+4}
+
+  tool:
+    description: >-
+      The tillage tool: the parametric duck-foot sweep of meshes/sweep.py (axes: travel +x,
+      z up, origin at the tip), or a CAD file used instead of it.
+    type: object
+    additionalProperties: false
+    required: [geometry]
+    properties:
+      geometry:
+        type: object
+        additionalProperties: false
+        required: [rake_deg, wing_span_m, wing_angle_deg, wing_chord_m, thickness_m, shank_width_m,
+                   shank_thickness_m, shank_height_m, shank_rake_deg]
+        properties:
+          rake_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: Lift (rake) angle beta in the x-z plane.}
+          wing_span_m: {type: number, minimum: 0.02, maximum: 5, description: Tip-to-tip width.}
+          wing_angle_deg: {type: number, minimum: 10, maximum: 170, description: Angle between the two leading edges.}
+          wing_chord_m: {type: number, minimum: 0.005, maximum: 2, description: Wing width behind its leading edge.}
+          thickness_m: {type: number, minimum: 0.001, maximum: 0.1}
+          shank_width_m: {type: number, minimum: 0.005, maximum: 1}
+          shank_thickness_m: {type: number, minimum: 0.002, maximum: 0.5}
+          shank_height_m: {type: number, minimum: 0.05, maximum: 5, description: Shank top above the tip.}
+          shank_rake_deg: {type: number, minimum: 0, exclusiveMaximum: 60, description: Shank lean back from vertical.}
+      cad:
+        description: A CAD or mesh file to use instead of the parametric sweep.
+        type: object
+        additionalProperties: false
+        required: [file]
+        properties:
+          file:
+            description: Path relative to the repository, a STEP, IGES, BREP, STL or OBJ file.
+            type: string
+            pattern: "^[A-Za-z0-9_][A-Za-z0-9_/-]*(\\.[A-Za-z0-9_-]+)*\\.(step|stp|iges|igs|brep|stl|obj|STEP|STP|IGES|IGS|BREP|STL|OBJ)$"
+          scale: {type: number, exclusiveMinimum: 0, maximum: 1000, default: 1.0, description: 0.001 for a file in millimetres.}
+          rotate_deg:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: number, minimum: -360, maximum: 360}
+            default: [0, 0, 0]
+          translate_m:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: number, minimum: -100, maximum: 100}
+            default: [0, 0, 0]
+          reorient: {type: boolean, default: false, description: Make inconsistent normals consistent instead of refusing.}
+      element_size_m:
+        description: Largest triangle edge; default the smallest particle radius.
+        type: number
+        minimum: 0.001
+        maximum: 0.5
+
+  study:
+    description: The parameter grid of the tool passes.
+    type: object
+    additionalProperties: false
+    required: [rake_deg, depth_m]
+    properties:
+      rake_deg:
+        type: array
+        minItems: 1
+        maxItems: 50
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+      depth_m:
+        description: Working depths below the soil surface.
+        type: array
+        minItems: 1
+        maxItems: 20
+        items: {type: number, minimum: 0.01, maximum: 5}
 
   engines:
     description: How the engines run.

@@ -171,10 +171,13 @@ def _cross_checks(config: dict) -> list[str]:
         if b[key] < 4 * diameter:
             problems.append(f"bin.{key}: value {b[key]} is under four of the largest particle "
                             f"diameters ({4 * diameter:.4g} m); allowed: >= {4 * diameter:.4g}")
+    for key, values in (("triaxial.confining_pressures_pa", t["confining_pressures_pa"]),
+                        ("shear_box.normal_stresses_pa", config["shear_box"]["normal_stresses_pa"])):
+        if any(b_ <= a for a, b_ in zip(values, values[1:])):
+            problems.append(f"{key}: value {values} is not allowed; allowed: strictly increasing values")
+    problems += _calibration_checks(config["calibration"], config["contact"])
+    problems += _tool_checks(config["tool"], config["study"], b)
     pressures = t["confining_pressures_pa"]
-    if any(b_ <= a for a, b_ in zip(pressures, pressures[1:])):
-        problems.append(f"triaxial.confining_pressures_pa: value {pressures} is not allowed; "
-                        "allowed: strictly increasing pressures")
     inertial = inertial_number(t["strain_rate_1_s"], p["radius_min_m"] + p["radius_max_m"],
                                p["density_kg_m3"], min(pressures))
     if inertial > t["max_inertial_number"]:
@@ -183,6 +186,53 @@ def _cross_checks(config: dict) -> list[str]:
             f"{inertial:.3g} at the lowest confining pressure, above triaxial.max_inertial_number "
             f"= {t['max_inertial_number']}; allowed: a rate up to "
             f"{t['strain_rate_1_s'] * t['max_inertial_number'] / inertial:.3g} 1/s")
+    return problems
+
+
+def _calibration_checks(calibration: dict, contact_cfg: dict) -> list[str]:
+    problems = []
+    given = sorted(calibration["target"])
+    if len(given) != 1:
+        problems.append(f"calibration.target: keys {given} given; allowed: exactly one of "
+                        "lab_triaxial, soil_type, strength")
+    lab = calibration["target"].get("lab_triaxial")
+    if lab and len(lab["sigma3_pa"]) != len(lab["sigma1_pa"]):
+        problems.append(f"calibration.target.lab_triaxial: {len(lab['sigma3_pa'])} sigma3_pa but "
+                        f"{len(lab['sigma1_pa'])} sigma1_pa values; allowed: one sigma1 per sigma3")
+    elif lab and any(s1 <= s3 for s3, s1 in zip(lab["sigma3_pa"], lab["sigma1_pa"])):
+        problems.append("calibration.target.lab_triaxial.sigma1_pa: value "
+                        f"{lab['sigma1_pa']} is not allowed; allowed: each above its sigma3")
+    low, high = calibration["friction_min"], calibration["friction_max"]
+    if not low <= contact_cfg["friction"] <= high:
+        problems.append(f"contact.friction: value {contact_cfg['friction']} lies outside "
+                        f"calibration.friction_min/max = [{low}, {high}]; allowed: inside them")
+    return problems
+
+
+def _tool_checks(tool: dict, study: dict, bin_cfg: dict) -> list[str]:
+    from meshes.sweep import GeometryError, SweepGeometry
+
+    problems = []
+    geometry = tool["geometry"]
+    try:
+        SweepGeometry(**geometry).check()
+    except GeometryError as exc:
+        problems.append(f"tool.geometry.{exc}")
+    if geometry["wing_span_m"] >= bin_cfg["width_m"]:
+        problems.append(f"tool.geometry.wing_span_m: value {geometry['wing_span_m']} is not less "
+                        f"than bin.width_m = {bin_cfg['width_m']}; allowed: a tool narrower than the bin")
+    for rake in study["rake_deg"]:
+        try:
+            SweepGeometry(**{**geometry, "rake_deg": rake}).check()
+        except GeometryError as exc:
+            problems.append(f"study.rake_deg: value {rake} makes no sweep ({exc})")
+    deepest = max(study["depth_m"])
+    if deepest >= bin_cfg["soil_depth_m"]:
+        problems.append(f"study.depth_m: value {deepest} is not less than bin.soil_depth_m = "
+                        f"{bin_cfg['soil_depth_m']}; allowed: depths inside the soil")
+    if "cad" not in tool and geometry["shank_height_m"] <= deepest:
+        problems.append(f"tool.geometry.shank_height_m: value {geometry['shank_height_m']} does not "
+                        f"rise above the deepest working depth {deepest}; allowed: > {deepest}")
     return problems
 
 

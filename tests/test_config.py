@@ -202,4 +202,42 @@ def test_schema_bounds_every_number_and_closes_every_object():
         if kind == "object":
             assert node.get("additionalProperties") is False, path
         if kind == "string":
-            assert "enum" in node, f"{path}: free-text strings are not allowed"
+            # a name from a list, or a file path anchored at both ends (it never reaches a template)
+            anchored = node.get("pattern", "").startswith("^") and node["pattern"].endswith("$")
+            assert "enum" in node or anchored, f"{path}: free-text strings are not allowed"
+
+
+@pytest.mark.parametrize("target, message", [
+    ({}, "calibration.target: keys [] given; allowed: exactly one"),
+    ({"strength": {"cohesion_pa": 1, "friction_angle_deg": 30}, "soil_type": "moist_clay"},
+     "keys ['soil_type', 'strength'] given"),
+    ({"soil_type": "peat"}, "calibration.target.soil_type: value 'peat' is not allowed; allowed: one of"),
+    ({"lab_triaxial": {"sigma3_pa": [1e4, 2e4, 4e4], "sigma1_pa": [3e4, 5e4]}}, "one sigma1 per sigma3"),
+    ({"lab_triaxial": {"sigma3_pa": [1e4, 2e4], "sigma1_pa": [3e4, 1.5e4]}}, "each above its sigma3"),
+    ({"strength": {"cohesion_pa": 1, "friction_angle_deg": 90}}, "friction_angle_deg: value 90"),
+])
+def test_bad_calibration_targets(raw, target, message):
+    raw["calibration"]["target"] = target
+    with pytest.raises(ConfigError, match=message.replace("[", r"\[").replace("]", r"\]")):
+        validate_config(raw)
+
+
+def test_initial_friction_must_lie_inside_the_search_bounds(raw):
+    raw["calibration"]["friction_max"] = 0.2
+    with pytest.raises(ConfigError, match=r"contact\.friction: value 0\.3 lies outside"):
+        validate_config(raw)
+
+
+@pytest.mark.parametrize("path", ["tools/sweep.stl\nrun 1", "../secret.stl", "/etc/tool.stl",
+                                  "tool.exe", "a b.stl", "x/.hidden/y.step"])
+def test_cad_file_path_is_refused_unless_plain(raw, path):
+    raw["tool"]["cad"] = {"file": path}
+    with pytest.raises(ConfigError, match=r"tool\.cad\.file: value"):
+        validate_config(raw)
+
+
+def test_cad_file_path_and_defaults(raw):
+    raw["tool"]["cad"] = {"file": "tools/my_sweep.v2.STEP"}
+    cad = validate_config(raw)["tool"]["cad"]
+    assert cad == {"file": "tools/my_sweep.v2.STEP", "scale": 1.0, "rotate_deg": [0, 0, 0],
+                   "translate_m": [0, 0, 0], "reorient": False}

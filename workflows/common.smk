@@ -9,7 +9,8 @@ from calibration.iteration import chosen_iteration_dir
 from calibration.loop import Settings
 from calibration.targets import resolve_target
 from dempipe.config import config_name, read_yaml, validate_config
-from dempipe.naming import run_name
+from dempipe.naming import format_value, run_name
+from meshes.sweep import SweepGeometry
 
 # Each config file stands alone: without --configfile the paper's case is read, and a given
 # file is not merged onto it, so a key missing from a user's file is an error, not a default.
@@ -32,14 +33,38 @@ NORMAL_STRESSES = {run_name(sigma_n_pa=s): s for s in CFG["shear_box"]["normal_s
 
 FIGURES = {
     name: f"{OUT}/figures/{name}.png"
-    for name in ("fig05_shear_box", "fig06_stress_strain", "fig07_specimen_bonds", "fig08_mohr_circles")
+    for name in (
+        "fig02_tool_mesh",
+        "tool_in_bin",
+        "fig05_shear_box",
+        "fig06_stress_strain",
+        "fig07_specimen_bonds",
+        "fig08_mohr_circles",
+    )
 }
+
+# Tool meshes: the user's CAD file replaces the parametric sweep; otherwise one sweep per rake.
+ELEMENT_SIZE_M = CFG["tool"].get("element_size_m", CFG["particles"]["radius_min_m"])
+RAKES = {format_value(r): r for r in sorted({CFG["tool"]["geometry"]["rake_deg"], *CFG["study"]["rake_deg"]})}
+if "cad" in CFG["tool"]:
+    TOOL_MESH = f"{OUT}/meshes/cad/tool.stl"
+    TOOL_TITLE = f"tool from {Path(CFG['tool']['cad']['file']).name}"
+    MESHES = [TOOL_MESH]
+else:
+    TOOL_MESH = f"{OUT}/meshes/rake_deg~{format_value(CFG['tool']['geometry']['rake_deg'])}/sweep.stl"
+    TOOL_TITLE = f"duck-foot sweep, rake {CFG['tool']['geometry']['rake_deg']:g} deg"
+    MESHES = [f"{OUT}/meshes/rake_deg~{name}/sweep.stl" for name in RAKES]
 
 
 wildcard_constraints:
     pressure="|".join(PRESSURES),
     stress="|".join(NORMAL_STRESSES),
     iteration=r"\d+",
+    rake="|".join(RAKES),
+
+
+def sweep_geometry(rake_name):
+    return SweepGeometry(**{**CFG["tool"]["geometry"], "rake_deg": RAKES[rake_name]})
 
 
 def final_outputs():
@@ -48,6 +73,7 @@ def final_outputs():
     return [
         f"{OUT}/soil_bin/packing.json",
         f"{OUT}/calibration/material.json",
+        *MESHES,
         *FIGURES.values(),
         f"{OUT}/summary.json",
     ]

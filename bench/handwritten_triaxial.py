@@ -1,0 +1,58 @@
+# A plain, hand-written YADE triaxial test of the same physics as templates/yade/triaxial.py.j2:
+# what a user would write without the toolkit (makeCloud packing, no progress markers, no bond
+# bookkeeping, no files). The benchmark compares its particle-steps per second with the
+# toolkit's rendered script. Usage: yade -j1 -n -x handwritten_triaxial.py params.json
+import json
+import math
+import sys
+
+from yade import pack
+
+p = json.load(open(sys.argv[1]))
+O.materials.append(CohFrictMat(young=p["young"], poisson=p["poisson"],
+                               frictionAngle=math.atan(p["consolidation_friction"]),
+                               density=p["density"], isCohesive=True,
+                               normalCohesion=p["normal_cohesion"], shearCohesion=p["shear_cohesion"],
+                               momentRotationLaw=True, etaRoll=p["rolling_resistance"],
+                               alphaKr=p["rolling_stiffness"], label="soil"))
+O.materials.append(CohFrictMat(young=p["young"], poisson=p["poisson"], frictionAngle=0, density=0,
+                               isCohesive=False, label="walls"))
+radii = p["class_radii"]
+r_mean = sum(radii) / len(radii)
+n = sum(p["class_counts"])
+side = (n * 4 / 3 * math.pi * r_mean**3 / 0.25) ** (1 / 3)
+O.bodies.append(aabbWalls([Vector3(0, 0, 0), Vector3(side, side, side)], thickness=0, material="walls"))
+sp = pack.SpherePack()
+sp.makeCloud(Vector3(0, 0, 0), Vector3(side, side, side), rMean=r_mean,
+             rRelFuzz=(max(radii) - min(radii)) / (2 * r_mean), num=n, seed=p["seed"])
+sp.toSimulation(material="soil")
+s3 = p["sigma3"]
+triax = TriaxialStressController(thickness=0, stressMask=7, internalCompaction=False,
+                                 goal1=-s3, goal2=-s3, goal3=-s3, max_vel=1.0)
+O.engines = [
+    ForceResetter(),
+    InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()]),
+    InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D(), Ig2_Box_Sphere_ScGeom6D()],
+                    [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(label="cohesion")],
+                    [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True,
+                                                                always_use_moment_law=True)]),
+    triax,
+    NewtonIntegrator(damping=p["local_damping"]),
+]
+O.dt = p["timestep_safety"] * PWaveTimeStep()
+while True:
+    O.run(500, True)
+    if unbalancedForce() < 0.01 and abs(triax.meanStress + s3) < 0.01 * s3:
+        break
+setContactFriction(math.atan(p["friction"]))
+cohesion.setCohesionNow = True
+O.step()
+triax.stressMask = 5
+triax.goal2 = -p["strain_rate"]
+h0 = triax.height
+record = []
+O.engines = O.engines + [PyRunner(iterPeriod=p["record_every"],
+                                  command="record.append((1 - triax.height / h0, triax.stress(3)[1]))")]
+while 1 - triax.height / h0 < p["max_strain"]:
+    O.run(1000, True)
+print("HANDWRITTEN particles %d steps %d" % (n, O.iter))

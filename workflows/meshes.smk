@@ -1,0 +1,81 @@
+# Tool meshes: one parametric sweep per rake angle (or the user's CAD file), and previews.
+from meshes.preview import preview_in_bin, preview_tool
+from meshes.tool import import_tool, make_sweep
+
+
+rule sweep_mesh:
+    output:
+        stl=f"{OUT}/meshes/rake_deg~{{rake}}/sweep.stl",
+        meta=f"{OUT}/meshes/rake_deg~{{rake}}/sweep.json",
+    params:
+        geometry=lambda wildcards: sweep_geometry(wildcards.rake),
+        element_size=ELEMENT_SIZE_M,
+        depth=max(CFG["study"]["depth_m"]),
+    log:
+        f"{OUT}/logs/sweep_mesh/rake_deg~{{rake}}.log",
+    run:
+        make_sweep(params.geometry, output.stl, element_size=params.element_size, depth=params.depth)
+
+
+rule cad_mesh:
+    input:
+        cad=lambda wildcards: CFG["tool"]["cad"]["file"],
+    output:
+        stl=f"{OUT}/meshes/cad/tool.stl",
+        meta=f"{OUT}/meshes/cad/tool.json",
+    params:
+        cad=lambda wildcards: CFG["tool"]["cad"],
+        element_size=ELEMENT_SIZE_M,
+        depth=max(CFG["study"]["depth_m"]),
+    log:
+        f"{OUT}/logs/cad_mesh.log",
+    run:
+        import_tool(
+            input.cad,
+            output.stl,
+            element_size=params.element_size,
+            depth=params.depth,
+            scale=params.cad["scale"],
+            rotate_deg=params.cad["rotate_deg"],
+            translate_m=params.cad["translate_m"],
+            reorient=params.cad["reorient"],
+        )
+
+
+rule figure_tool_mesh:
+    input:
+        stl=TOOL_MESH,
+    output:
+        report(
+            FIGURES["fig02_tool_mesh"],
+            caption="report/fig02_tool_mesh.rst",
+            category="Tool",
+        ),
+    log:
+        f"{OUT}/logs/figure_tool_mesh.log",
+    run:
+        preview_tool(input.stl, output[0], title=TOOL_TITLE)
+
+
+rule figure_tool_in_bin:
+    input:
+        stl=TOOL_MESH,
+    output:
+        report(
+            FIGURES["tool_in_bin"],
+            caption="report/tool_in_bin.rst",
+            category="Tool",
+        ),
+    params:
+        bin=CFG["bin"],
+        depth=max(CFG["study"]["depth_m"]),
+    log:
+        f"{OUT}/logs/figure_tool_in_bin.log",
+    run:
+        preview_in_bin(
+            input.stl,
+            output[0],
+            bin_cfg=params.bin,
+            depth=params.depth,
+            title=f"{TOOL_TITLE} at {params.depth:g} m depth",
+        )
