@@ -7,8 +7,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-from pathlib import Path
 
 import matplotlib
 
@@ -18,6 +16,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from calibration.mohr import mohr_circle  # noqa: E402
+from dempipe.atomic import write_with  # noqa: E402
 
 
 def _read_json(path) -> dict:
@@ -27,12 +26,8 @@ def _read_json(path) -> dict:
 
 def _save(fig, out) -> None:
     """Save atomically: a figure is either complete or absent."""
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.part.png")
-    fig.savefig(tmp, dpi=130, bbox_inches="tight")
+    write_with(out, lambda tmp: fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png"))
     plt.close(fig)
-    os.replace(tmp, out)
 
 
 def _kpa(values):
@@ -132,9 +127,5 @@ def render_specimen(spheres_path, bonds_path, out) -> None:
     plotter.add_legend(bcolor="white", size=(0.38, 0.12), loc="lower right")
     plotter.add_text("Triaxial specimen after loading (axis y)", font_size=10)
     plotter.camera_position = "iso"
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.part.png")
-    plotter.screenshot(str(tmp))
+    write_with(out, lambda tmp: plotter.screenshot(tmp), suffix=".png")
     plotter.close()
-    os.replace(tmp, out)

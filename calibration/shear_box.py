@@ -7,7 +7,7 @@ import json
 import pandas as pd
 
 from calibration.mohr import fit_coulomb
-from dempipe.atomic import write_csv, write_json
+from dempipe.atomic import read_table, write_csv, write_json
 from dempipe.contexts import shear_box_context, yade_material
 from dempipe.stage import render_input
 
@@ -25,11 +25,7 @@ def render_shear_box(material_path, out, *, seed: int, particles: dict, contact:
 
 
 def read_shear_curve(path) -> pd.DataFrame:
-    curve = pd.read_csv(path)
-    missing = [c for c in SHEAR_COLUMNS if c not in curve.columns]
-    if missing or curve.empty:
-        raise ValueError(f"{path}: not a shear-box curve (missing columns {missing} or no rows)")
-    return curve
+    return read_table(path, SHEAR_COLUMNS, "shear-box curve")
 
 
 def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float) -> dict:

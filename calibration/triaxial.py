@@ -6,7 +6,7 @@ import json
 
 import pandas as pd
 
-from dempipe.atomic import write_csv, write_json
+from dempipe.atomic import read_table, write_csv, write_json
 from dempipe.contexts import triaxial_context, yade_material
 from dempipe.stage import render_input
 
@@ -15,11 +15,7 @@ CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volum
 
 
 def read_curve(path) -> pd.DataFrame:
-    curve = pd.read_csv(path)
-    missing = [c for c in CURVE_COLUMNS if c not in curve.columns]
-    if missing or curve.empty:
-        raise ValueError(f"{path}: not a triaxial curve (missing columns {missing} or no rows)")
-    return curve
+    return read_table(path, CURVE_COLUMNS, "triaxial curve")
 
 
 def summarise_curve(curve: pd.DataFrame, residual_fraction: float = 0.1) -> dict:

@@ -36,3 +36,31 @@ def write_json(path: str | Path, data) -> None:
 def write_csv(path: str | Path, frame) -> None:
     """Write a pandas DataFrame as CSV without its index."""
     write_text(path, frame.to_csv(index=False))
+
+
+def write_with(path: str | Path, write, suffix: str = "") -> None:
+    """Atomically create ``path`` with ``write(tmp_path)``, for writers that want a file name
+    (matplotlib, pyvista, meshio); ``suffix`` keeps a format-sniffing writer happy."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part" + suffix)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def read_table(path: str | Path, columns, kind: str):
+    """Read a CSV table the workflow wrote, checking it has rows and the expected columns."""
+    import pandas as pd
+
+    table = pd.read_csv(path)
+    missing = [c for c in columns if c not in table.columns]
+    if missing or table.empty:
+        raise ValueError(f"{path}: not a {kind} (missing columns {missing} or no rows)")
+    return table

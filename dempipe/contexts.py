@@ -94,16 +94,19 @@ def yade_material(particles: dict, contact_cfg: dict, bond: dict, micro: dict) -
     }
 
 
+def _specimen(seed: int, particles: dict, count: int) -> dict:
+    """A YADE specimen's seed, size classes and spheres per class (equal mass fractions)."""
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    return {"seed": seed, "class_radii": radii, "class_counts": contact.class_counts(radii, count)}
+
+
 def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
                      confining_pressure_pa: float) -> dict:
     """Context of ``yade/triaxial.py.j2``: consolidation at sigma3, bonding, axial loading."""
-    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
-                                   particles["size_classes"])
     return {
         **material,
-        "seed": seed,
-        "class_radii": radii,
-        "class_counts": contact.class_counts(radii, triaxial["specimen_particles"]),
+        **_specimen(seed, particles, triaxial["specimen_particles"]),
         "sigma3": confining_pressure_pa,
         "strain_rate": triaxial["strain_rate_1_s"],
         "max_strain": triaxial["max_axial_strain"],
@@ -120,13 +123,9 @@ def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
 def shear_box_context(seed: int, particles: dict, material: dict, shear_box: dict,
                       triaxial: dict, normal_stress_pa: float) -> dict:
     """Context of ``yade/shear_box.py.j2``; specimen preparation follows the triaxial test's."""
-    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
-                                   particles["size_classes"])
     return {
         **material,
-        "seed": seed,
-        "class_radii": radii,
-        "class_counts": contact.class_counts(radii, shear_box["specimen_particles"]),
+        **_specimen(seed, particles, shear_box["specimen_particles"]),
         "normal_stress": normal_stress_pa,
         "shear_velocity": shear_box["shear_velocity_m_s"],
         "max_displacement_fraction": shear_box["max_shear_displacement"],

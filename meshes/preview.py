@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import meshio
 import numpy as np
 
+from dempipe.atomic import write_with
 from meshes.surface import place
 
 
@@ -30,12 +28,8 @@ def _read(stl_path):
 
 
 def _screenshot(plotter, out) -> None:
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.part.png")
-    plotter.screenshot(str(tmp))
+    write_with(out, lambda tmp: plotter.screenshot(tmp), suffix=".png")
     plotter.close()
-    os.replace(tmp, out)
 
 
 def preview_tool(stl_path, out, *, title: str) -> None:

@@ -6,12 +6,12 @@ A surface is plain arrays: ``points`` (n x 3, metres) and ``triangles`` (m x 3 i
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import meshio
 import numpy as np
+
+from dempipe.atomic import write_with
 
 CAD_SUFFIXES = {".step", ".stp", ".iges", ".igs", ".brep"}
 MESH_SUFFIXES = {".stl", ".obj"}
@@ -107,18 +107,8 @@ def place(points: np.ndarray, *, front_x: float, centre_y: float, bottom_z: floa
 
 def write_stl(path: str | Path, points: np.ndarray, triangles: np.ndarray) -> None:
     """Write an ASCII STL atomically (LIGGGHTS and YADE's ymport.stl both read it)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part.stl")
-    os.close(fd)
-    try:
-        meshio.write(tmp, meshio.Mesh(points, [("triangle", triangles)]), file_format="stl",
-                     binary=False)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    mesh = meshio.Mesh(points, [("triangle", triangles)])
+    write_with(path, lambda tmp: meshio.write(tmp, mesh, file_format="stl", binary=False))
 
 
 class gmsh_session:

@@ -17,6 +17,8 @@ DENSITY = 3080
 RECORD_EVERY = 200
 SERVO_EVERY = 10
 
+# Soil spheres: CohFrictMat, consolidated with consolidation_friction (the test's own friction
+# is set after consolidation); bonds (CohFrictPhys) are made only on command. Walls never bond.
 O.materials.append(CohFrictMat(
     young=31994880.81906895, poisson=0.25, frictionAngle=math.atan(0.0),
     density=DENSITY, isCohesive=True, normalCohesion=314159.2653589793,

@@ -15,7 +15,8 @@ MAX_STRAIN = 0.15
 DENSITY = 3080
 RECORD_EVERY = 200
 
-# Bonds (CohFrictPhys) are made only on command, after consolidation; walls never bond.
+# Soil spheres: CohFrictMat, consolidated with consolidation_friction (the test's own friction
+# is set after consolidation); bonds (CohFrictPhys) are made only on command. Walls never bond.
 O.materials.append(CohFrictMat(
     young=31994880.81906895, poisson=0.25, frictionAngle=math.atan(0.0),
     density=DENSITY, isCohesive=True, normalCohesion=314159.2653589793,
