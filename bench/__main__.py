@@ -7,8 +7,9 @@ and reports the median of the per-pair ratios; absolute rates are given for orie
 from __future__ import annotations
 
 import argparse
-import json
+import math
 import platform
+import random
 import re
 import statistics
 import subprocess
@@ -19,11 +20,24 @@ from pathlib import Path
 from dempipe.atomic import write_json, write_text
 from dempipe.config import load_config
 from dempipe.contexts import initial_micro, triaxial_context, yade_material
+from dempipe.render import render
 from dempipe.runner import engine_environment
 from dempipe.stage import render_input, run_input
 
 ROOT = Path(__file__).resolve().parent.parent
 HANDWRITTEN = re.compile(r"HANDWRITTEN particles (\d+) steps (\d+)")
+
+
+def cloud_csv(context: dict) -> tuple[float, str]:
+    """The cube side and loose cloud (CSV) of this context, by the template's own generator."""
+    radii, counts = context["class_radii"], context["class_counts"]
+    solid = sum(n * 4.0 / 3.0 * math.pi * r**3 for r, n in zip(radii, counts))
+    side = (solid / 0.25) ** (1.0 / 3.0)  # as templates/yade/triaxial.py.j2
+    namespace = {"random": random, "Vector3": lambda *c: c}
+    exec(render("yade/loose_cloud.py.j2", {}), namespace)  # our own template, no user input
+    spheres = namespace["loose_cloud"]((side, side, side), radii, counts, context["seed"])
+    rows = ["x,y,z,r"] + [f"{c[0]!r},{c[1]!r},{c[2]!r},{r!r}" for c, r in spheres]
+    return side, "\n".join(rows) + "\n"
 
 
 def triaxial_overhead(config_path: Path, out: Path, repeats: int, max_strain: float) -> dict:
@@ -37,8 +51,10 @@ def triaxial_overhead(config_path: Path, out: Path, repeats: int, max_strain: fl
                                pressure)
     script = out / "triaxial.py"
     render_input("yade/triaxial.py.j2", context, script)
-    params = out / "handwritten.json"
-    write_json(params, context)
+    side, cloud_text = cloud_csv(context)
+    params, cloud = out / "handwritten.json", out / "cloud.csv"
+    write_json(params, {**context, "side": side})
+    write_text(cloud, cloud_text)
     pairs = []
     for i in range(repeats):
         record = run_input("yade", script, outputs={"curve_file": out / f"curve{i}.csv"},
@@ -48,7 +64,8 @@ def triaxial_overhead(config_path: Path, out: Path, repeats: int, max_strain: fl
         toolkit = record["particle_steps_per_s"]
         start = time.monotonic()
         done = subprocess.run(["yade", "-j", "1", "-n", "-x",
-                               str(ROOT / "bench" / "handwritten_triaxial.py"), str(params)],
+                               str(ROOT / "bench" / "handwritten_triaxial.py"), str(params),
+                               str(cloud)],
                               cwd=out, capture_output=True, text=True, env=engine_environment(),
                               check=False, timeout=3600)
         wall = time.monotonic() - start

@@ -1,12 +1,12 @@
 # A plain, hand-written YADE triaxial test of the same physics as templates/yade/triaxial.py.j2:
-# what a user would write without the toolkit (makeCloud packing, no progress markers, no bond
-# bookkeeping, no files). The benchmark compares its particle-steps per second with the
-# toolkit's rendered script. Usage: yade -j1 -n -x handwritten_triaxial.py params.json
+# what a user would write without the toolkit (no progress markers, no bond bookkeeping, no
+# output files). It starts from the same loose cloud (read from cloud.csv, which the benchmark
+# writes with the toolkit's own generator), so both runs do the same work. The benchmark
+# compares particle-steps per second.
+# Usage: yade -j1 -n -x handwritten_triaxial.py params.json cloud.csv
 import json
 import math
 import sys
-
-from yade import pack
 
 p = json.load(open(sys.argv[1]))
 O.materials.append(CohFrictMat(young=p["young"], poisson=p["poisson"],
@@ -17,15 +17,12 @@ O.materials.append(CohFrictMat(young=p["young"], poisson=p["poisson"],
                                alphaKr=p["rolling_stiffness"], label="soil"))
 O.materials.append(CohFrictMat(young=p["young"], poisson=p["poisson"], frictionAngle=0, density=0,
                                isCohesive=False, label="walls"))
-radii = p["class_radii"]
-r_mean = sum(radii) / len(radii)
-n = sum(p["class_counts"])
-side = (n * 4 / 3 * math.pi * r_mean**3 / 0.25) ** (1 / 3)
+cloud = [[float(v) for v in line.split(",")] for line in open(sys.argv[2]).read().split()[1:]]
+side = p["side"]
 O.bodies.append(aabbWalls([Vector3(0, 0, 0), Vector3(side, side, side)], thickness=0, material="walls"))
-sp = pack.SpherePack()
-sp.makeCloud(Vector3(0, 0, 0), Vector3(side, side, side), rMean=r_mean,
-             rRelFuzz=(max(radii) - min(radii)) / (2 * r_mean), num=n, seed=p["seed"])
-sp.toSimulation(material="soil")
+n = len(cloud)
+for x, y, z, r in cloud:
+    O.bodies.append(sphere((x, y, z), r, material="soil"))
 s3 = p["sigma3"]
 triax = TriaxialStressController(thickness=0, stressMask=7, internalCompaction=False,
                                  goal1=-s3, goal2=-s3, goal3=-s3, max_vel=1.0)

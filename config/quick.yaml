@@ -29,9 +29,9 @@ bond:                             # Table 3 parallel bond, "heavy soil"
 soil:
   bulk_density_kg_m3: 1850
 
-bin:
-  length_m: 0.5
-  width_m: 0.35
+bin:                              # long enough for a steady stretch of a pass
+  length_m: 1.2
+  width_m: 0.45
   height_m: 0.4
   soil_depth_m: 0.32
 

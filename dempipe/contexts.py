@@ -20,15 +20,33 @@ def liggghts_seeds(seed: int, count: int) -> list[int]:
     return primes
 
 
+def soil_model_context(particles: dict, contact_cfg: dict, bin_cfg: dict, timestep: float) -> dict:
+    """Context of ``liggghts/soil_model.in.j2``, shared by the fill and the passes."""
+    r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
+                                 particles["size_classes"])
+    mass = contact.sphere_mass(r_mean, particles["density_kg_m3"])
+    kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
+    return {
+        "length": bin_cfg["length_m"],
+        "width": bin_cfg["width_m"],
+        "kn": kn,
+        "kt": ks,
+        "gamman": contact.liggghts_damping(contact_cfg["viscous_damping_normal"], kn, mass),
+        "gammat": contact.liggghts_damping(contact_cfg["viscous_damping_shear"], ks, mass),
+        "friction": contact_cfg["friction"],
+        "tool_friction": contact_cfg["tool_friction"],
+        "young_equivalent": contact.yade_young_modulus(kn, r_mean),
+        "poisson_equivalent": 0.3,
+        "timestep": timestep,
+        "skin": 0.2 * particles["radius_min_m"],
+    }
+
+
 def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_cfg: dict,
                  fill: dict) -> dict:
     """Context of ``liggghts/fill.in.j2``: random insertion into the bin, then settling."""
     radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
                                    particles["size_classes"])
-    r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
-                                 particles["size_classes"])
-    mass = contact.sphere_mass(r_mean, particles["density_kg_m3"])
-    kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
     # Insert the solid volume a bed of the target bulk density would hold, as a loose cloud
     # in a column tall enough for it; the column may rise above the bin walls.
     target_fraction = min(soil["bulk_density_kg_m3"] / particles["density_kg_m3"], 0.64)
@@ -36,34 +54,46 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_
     r_max = particles["radius_max_m"]
     steps_per_check = max(1, round(fill["check_interval_s"] / fill["timestep_s"]))
     checks = max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"]))
-    seeds = liggghts_seeds(seed, len(radii) + 2)
     return {
-        "length": bin_cfg["length_m"],
-        "width": bin_cfg["width_m"],
-        "box_height": max(bin_cfg["height_m"], column + 2 * r_max),
+        **soil_model_context(particles, contact_cfg, bin_cfg, fill["timestep_s"]),
+        # room for a tool pass: a tool up to half the bin long ahead of x = 0, up to 2 m above
+        "box_xlo": -(0.5 * bin_cfg["length_m"] + 0.1),
+        "box_xhi": bin_cfg["length_m"] + 0.1,
+        "box_height": max(bin_cfg["height_m"] + 2.0, column + 2 * r_max),
         "insert_zlo": r_max,
         "insert_zhi": column + r_max,
-        "wall_margin": r_max,
         "radii": radii,
         "mass_fraction": 1.0 / len(radii),
         "density": particles["density_kg_m3"],
-        "kn": kn,
-        "kt": ks,
-        "gamman": contact.liggghts_damping(contact_cfg["viscous_damping_normal"], kn, mass),
-        "gammat": contact.liggghts_damping(contact_cfg["viscous_damping_shear"], ks, mass),
-        "friction": contact_cfg["friction"],
-        # check/timestep/gran needs a modulus even for a stiffness model; it only reports.
-        "young_equivalent": contact.yade_young_modulus(kn, r_mean),
-        "poisson_equivalent": 0.3,
-        "timestep": fill["timestep_s"],
         "insertion_fraction": fill["insertion_volume_fraction"],
         "ke_threshold": fill["settle_kinetic_energy_j"],
         "steps_per_check": steps_per_check,
         "max_checks": checks,
-        "skin": 0.2 * particles["radius_min_m"],
-        "seeds": seeds,
+        "seeds": liggghts_seeds(seed, len(radii) + 2),
         "particles_file": "particles.txt",
         "restart_file": "settled.restart",
+    }
+
+
+def pass_context(particles: dict, contact_cfg: dict, bin_cfg: dict, fill: dict, *,
+                 speed: float, front_start: float, travel: float, output_interval_s: float,
+                 vtk_interval_s: float) -> dict:
+    """Context of ``liggghts/pass.in.j2``: the tool (already placed) moves ``travel`` metres."""
+    timestep = fill["timestep_s"]
+    steps = max(1, round(travel / speed / timestep))
+    output_every = max(1, round(output_interval_s / timestep))
+    return {
+        **soil_model_context(particles, contact_cfg, bin_cfg, timestep),
+        "speed": speed,
+        "front_start": front_start,
+        "steps": steps,
+        "output_every": output_every,
+        # thermo must be a multiple of check/timestep/gran's interval
+        "thermo_every": output_every * max(1, steps // (output_every * 20)),
+        "vtk_every": round(vtk_interval_s / timestep) if vtk_interval_s > 0 else 0,
+        "restart_file": "settled.restart",
+        "tool_file": "tool.stl",
+        "force_file": "force.txt",
     }
 
 

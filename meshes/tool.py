@@ -8,9 +8,10 @@ from pathlib import Path
 import numpy as np
 
 from dempipe.atomic import write_json
-from meshes.checks import check_surface, orient_outward
+from meshes.checks import check_placement, check_surface, orient_outward
 from meshes.measure import frontal_area, rake_angle_deg, working_width
-from meshes.surface import MeshError, gmsh_session, mesh_current_model, read_surface, transform, write_stl
+from meshes.surface import (MeshError, gmsh_session, mesh_current_model, place, read_surface,
+                            transform, write_stl)
 from meshes.sweep import SweepGeometry, build_occ
 
 MAX_TRIANGLES = 50000
@@ -72,3 +73,17 @@ def import_tool(cad_path, out_stl, *, element_size: float, depth: float, scale: 
                    extra={"source": f"import of {Path(cad_path).name}", "source_sha256": digest,
                           "scale": scale, "rotate_deg": list(rotate_deg),
                           "translate_m": list(translate_m), "reoriented": reorient})
+
+
+def place_tool(stl_in, stl_out, *, bin_cfg: dict, soil_surface: float, depth: float,
+               gap: float) -> dict:
+    """Write the tool placed for a pass: centred across the bin, its front ``gap`` before the
+    bin's near wall (x = 0), its lowest point ``depth`` below the soil surface."""
+    points, triangles = read_surface(stl_in, element_size=1.0)
+    placed = place(points, front_x=-gap, centre_y=bin_cfg["width_m"] / 2,
+                   bottom_z=soil_surface - depth)
+    check_placement(placed, bin_length=bin_cfg["length_m"], bin_width=bin_cfg["width_m"],
+                    soil_surface=soil_surface, depth=depth, bin_height=bin_cfg["height_m"])
+    write_stl(stl_out, placed, triangles)
+    return {"front_x_m": -gap, "length_m": float(np.ptp(placed[:, 0])),
+            "bottom_z_m": soil_surface - depth}

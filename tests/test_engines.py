@@ -4,15 +4,20 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pandas as pd
 import pytest
 
+from analysis.draft import read_force_series, summarise_draft
 from analysis.packing import read_dump, tabulate_bed
 from calibration.mohr import fit_envelope
 from calibration.shear_box import read_shear_curve, summarise_shear
 from calibration.triaxial import read_curve, summarise_curve
-from dempipe.contexts import fill_context, shear_box_context, triaxial_context, yade_material
+from dempipe.contexts import (fill_context, pass_context, shear_box_context, triaxial_context,
+                              yade_material)
 from dempipe.stage import render_input, run_input
+from meshes.sweep import SweepGeometry
+from meshes.tool import make_sweep, place_tool
 
 pytestmark = pytest.mark.engine
 
@@ -154,3 +159,55 @@ def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_materia
         peaks[stress] = summary["peak_tau_pa"]
     low, high = sorted(peaks)
     assert 0 < peaks[low] < peaks[high]
+
+
+@pytest.fixture(scope="module")
+def passes(tmp_path_factory, quick, settled_bed):
+    """Two passes of the quick sweep through the one settled bed, at the study's two depths."""
+    soil, _, packing = settled_bed
+    folder = tmp_path_factory.mktemp("passes")
+    geometry = SweepGeometry(**{**quick["tool"]["geometry"], "rake_deg": 25.0})
+    make_sweep(geometry, folder / "sweep.stl", element_size=quick["particles"]["radius_min_m"],
+               depth=max(quick["study"]["depth_m"]))
+    gap = quick["particles"]["radius_max_m"]
+    runs = {}
+    for depth in quick["study"]["depth_m"]:
+        run = folder / f"depth{depth:g}"
+        placed = place_tool(folder / "sweep.stl", run / "tool.stl", bin_cfg=quick["bin"],
+                            soil_surface=packing["bed_height_m"], depth=depth, gap=gap)
+        travel = quick["bin"]["length_m"] - 2 * gap - placed["front_x_m"]
+        render_input("liggghts/pass.in.j2", pass_context(
+            quick["particles"], quick["contact"], quick["bin"], quick["fill"], speed=3.0,
+            front_start=placed["front_x_m"], travel=travel, output_interval_s=1e-3,
+            vtk_interval_s=0), run / "pass.in")
+        record = run_input("liggghts", run / "pass.in", outputs={"force_file": run / "force.txt"},
+                           inputs={"restart_file": soil / "settled.restart",
+                                   "tool_file": run / "tool.stl"},
+                           log_path=run / "pass.log", provenance_path=run / "prov.json",
+                           seed=quick["seed"], time_limit_s=300)
+        series = read_force_series(run / "force.txt")
+        runs[depth] = (series, summarise_draft(series, tool_length=placed["length_m"], depth=depth,
+                                               bin_length=quick["bin"]["length_m"]), record)
+    return runs
+
+
+def test_pass_draft_is_positive_and_rises_with_depth(passes):
+    (shallow, (_, s_low, _)), (deep, (_, s_high, _)) = sorted(passes.items())
+    for summary in (s_low, s_high):
+        assert math.isfinite(summary["draft_mean_n"]) and summary["draft_mean_n"] > 0
+        assert summary["draft_mean_n"] > summary["draft_ci95_n"] > 0
+        # a few kN at most for a 0.2 m sweep in a shallow bed of 3 kg spheres
+        assert summary["draft_mean_n"] < 20e3
+    assert s_high["draft_mean_n"] > s_low["draft_mean_n"]
+
+
+def test_passes_reuse_one_settled_bed_and_record_the_force_at_1khz(passes, settled_bed):
+    soil, fill_record, _ = settled_bed
+    restart_hash = fill_record["outputs_sha256"]["settled.restart"]
+    for series, _, record in passes.values():
+        assert record["inputs_sha256"]["settled.restart"] == restart_hash
+        assert record["particles"] == fill_record["particles"]  # no particle lost
+        assert np.allclose(np.diff(series.time_s), 1e-3, rtol=1e-6)
+        # the tool moves at the pass speed
+        assert np.allclose(np.diff(series.tool_front_x_m), 3.0e-3, rtol=1e-6)
+        assert record["reported"]["timestep_hertz_fraction"] < 0.2

@@ -8,8 +8,8 @@ import re
 
 import pytest
 
-from dempipe.contexts import (fill_context, initial_micro, liggghts_seeds, shear_box_context,
-                              triaxial_context, yade_material)
+from dempipe.contexts import (fill_context, initial_micro, liggghts_seeds, pass_context,
+                              shear_box_context, triaxial_context, yade_material)
 from dempipe.render import RenderError, render, render_to
 from tests.conftest import ROOT
 
@@ -67,10 +67,29 @@ def test_shear_box_script_matches_golden(quick):
     check_golden("shear_box_quick.py", shear_box_script(quick, 10000.0))
 
 
-def test_fill_deck_uses_only_known_commands(quick):
-    for line in fill_deck(quick).splitlines():
+def pass_deck(config):
+    return render("liggghts/pass.in.j2", pass_context(
+        config["particles"], config["contact"], config["bin"], config["fill"], speed=3.0,
+        front_start=-0.04, travel=1.1, output_interval_s=1e-3, vtk_interval_s=0.05))
+
+
+def test_pass_deck_matches_golden(quick):
+    check_golden("pass_quick.in", pass_deck(quick))
+
+
+@pytest.mark.parametrize("deck", [fill_deck, pass_deck])
+def test_liggghts_decks_use_only_known_commands(quick, deck):
+    for line in deck(quick).splitlines():
         if line.strip() and not line.startswith("#"):
-            assert line.split()[0] in LIGGGHTS_COMMANDS, line
+            assert line.split()[0] in LIGGGHTS_COMMANDS | {"read_restart"}, line
+
+
+def test_pass_deck_moves_the_tool_the_requested_distance(quick):
+    deck = pass_deck(quick)
+    assert "move/mesh mesh tool linear 3.0 0.0 0.0" in deck
+    # 1.1 m at 3 m/s with 4e-5 s steps
+    assert re.search(r"^run\s+9167$", deck, re.M)
+    assert "fix             force_out all print 25 " in deck  # every 1 ms
 
 
 def test_yade_scripts_are_python(quick):

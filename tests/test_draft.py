@@ -1,0 +1,70 @@
+"""Draft processing on synthetic force series (built here, not engine output)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis.draft import (DraftError, batch_means_ci95, pool_replicates, read_force_series,
+                            steady_window, summarise_draft)
+
+
+def synthetic_series(mean_draft=800.0, noise=150.0, seed=0, length=2.0, speed=3.0):
+    """Synthetic: draft ramps up over the entry, holds with white noise, rises at the far wall."""
+    rng = np.random.default_rng(seed)
+    front = np.arange(-0.04, length - 0.08, speed * 1e-3)
+    draft = mean_draft * np.clip((front + 0.04) / 0.5, 0, 1) + noise * rng.standard_normal(front.size)
+    draft += np.where(front > length - 0.3, 3000 * (front - (length - 0.3)), 0.0)
+    return pd.DataFrame({"time_s": (front + 0.04) / speed, "tool_front_x_m": front,
+                         "fx_n": -draft, "fy_n": rng.normal(0, 5, front.size),
+                         "fz_n": 0.3 * draft, "draft_n": draft})
+
+
+def test_steady_window_excludes_entry_and_exit():
+    series = synthetic_series()
+    window = steady_window(series, tool_length=0.25, depth=0.12, bin_length=2.0)
+    chosen = series[window]
+    assert chosen.tool_front_x_m.min() >= 0.25 + 0.24 - 1e-9
+    assert chosen.tool_front_x_m.max() <= 2.0 - 0.24 + 1e-9
+
+
+def test_summary_recovers_the_steady_draft_with_its_interval():
+    hits = 0
+    for seed in range(40):
+        summary = summarise_draft(synthetic_series(seed=seed), tool_length=0.25, depth=0.12,
+                                  bin_length=2.0)
+        hits += abs(summary["draft_mean_n"] - 800.0) <= summary["draft_ci95_n"]
+        assert summary["draft_std_n"] == pytest.approx(150.0, rel=0.2)
+        assert summary["vertical_mean_n"] == pytest.approx(0.3 * summary["draft_mean_n"], rel=1e-9)
+    assert hits >= 34  # about 95 % of 40
+
+
+def test_too_short_a_bin_is_an_error():
+    with pytest.raises(DraftError, match="too short for a steady window"):
+        steady_window(synthetic_series(length=0.6), tool_length=0.25, depth=0.12, bin_length=0.6)
+
+
+def test_too_few_samples_is_an_error():
+    with pytest.raises(DraftError, match="at least 20"):
+        batch_means_ci95(np.ones(12))
+
+
+def test_force_file_round_trip_and_bad_header(tmp_path):
+    series = synthetic_series()
+    good = tmp_path / "force.txt"
+    good.write_text("# time_s tool_front_x_m fx_n fy_n fz_n\n" + series.drop(columns="draft_n")
+                    .to_csv(sep=" ", header=False, index=False))
+    read = read_force_series(good)
+    assert np.allclose(read.draft_n, series.draft_n)
+    bad = tmp_path / "bad.txt"
+    bad.write_text("# time x f\n1 2 3\n")
+    with pytest.raises(DraftError, match="expected columns"):
+        read_force_series(bad)
+
+
+def test_replicates_pool_to_the_mean_of_means():
+    pooled = pool_replicates([{"draft_mean_n": m, "draft_std_n": 10.0, "vertical_mean_n": 1.0,
+                               "side_mean_n": 0.0} for m in (90.0, 100.0, 110.0)])
+    assert pooled["draft_mean_n"] == pytest.approx(100.0) and pooled["replicates"] == 3
+    assert pooled["draft_ci95_n"] == pytest.approx(4.303 * 10.0 / np.sqrt(3))
