@@ -8,6 +8,7 @@ min_version("9.0")
 include: "workflows/common.smk"
 include: "workflows/meshes.smk"
 include: "workflows/soil_bin.smk"
+include: "workflows/passes.smk"
 include: "workflows/calibration.smk"
 include: "workflows/shear_box.smk"
 include: "workflows/figures.smk"

@@ -17,10 +17,13 @@ the 95 % interval is t(0.975, 9) = 2.262 standard errors of their mean.
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
 import pandas as pd
+
+from dempipe.atomic import write_csv
 
 FORCE_COLUMNS = ("time_s", "tool_front_x_m", "fx_n", "fy_n", "fz_n")
 BATCHES = 10
@@ -99,3 +102,18 @@ def pool_replicates(summaries: list[dict]) -> dict:
         "side_mean_n": float(np.mean([s["side_mean_n"] for s in summaries])),
         "replicates": int(means.size),
     }
+
+
+def tabulate_drafts(summary_paths, table_path) -> pd.DataFrame:
+    """The draft table over the study: one row per condition (one replicate each, for now)."""
+    rows = []
+    for path in summary_paths:
+        with open(path, encoding="utf-8") as fh:
+            rows.append(json.load(fh))
+    columns = ["rake_deg", "speed_m_s", "depth_m", "draft_mean_n", "draft_std_n", "draft_ci95_n",
+               "vertical_mean_n", "side_mean_n", "samples"]
+    table = pd.DataFrame(rows)[columns].sort_values(["depth_m", "rake_deg", "speed_m_s"],
+                                                    ignore_index=True)
+    table["replicates"] = 1
+    write_csv(table_path, table)
+    return table

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import os
+
+import pandas as pd
 from dempipe.atomic import write_json
 
 
@@ -18,7 +20,7 @@ def performance_entry(provenance: dict) -> dict:
     return {key: provenance[key] for key in keys}
 
 
-def build_summary(*, config_name: str, packing_path, material_path, shear_fit_path,
+def build_summary(*, config_name: str, packing_path, material_path, shear_fit_path, drafts_path,
                   figure_paths: dict[str, str], provenance_paths: dict[str, str],
                   summary_dir) -> dict:
     """Collect the tables of one run into one dict; figure paths relative to ``summary_dir``."""
@@ -43,6 +45,9 @@ def build_summary(*, config_name: str, packing_path, material_path, shear_fit_pa
             "shear_box_cohesion_pa": shear["cohesion_pa"],
             "shear_box_friction_angle_deg": shear["friction_angle_deg"],
         },
+        "passes": pd.read_csv(drafts_path)[[
+            "rake_deg", "speed_m_s", "depth_m", "draft_mean_n", "draft_ci95_n", "vertical_mean_n",
+            "replicates"]].to_dict(orient="records"),
         "figures": {name: os.path.relpath(path, summary_dir) for name, path in figure_paths.items()},
         "engines": {p["engine"]: p["engine_version"] for p in provenance.values()},
         "performance": {stage: performance_entry(p) for stage, p in provenance.items()},

@@ -25,7 +25,7 @@ from dempipe.runner import engine_environment
 from dempipe.stage import render_input, run_input
 
 ROOT = Path(__file__).resolve().parent.parent
-HANDWRITTEN = re.compile(r"HANDWRITTEN particles (\d+) steps (\d+)")
+HANDWRITTEN = re.compile(r"HANDWRITTEN particles (\d+) steps (\d+) consolidation (\d+)")
 
 
 def cloud_csv(context: dict) -> tuple[float, str]:
@@ -69,12 +69,14 @@ def triaxial_overhead(config_path: Path, out: Path, repeats: int, max_strain: fl
                               cwd=out, capture_output=True, text=True, env=engine_environment(),
                               check=False, timeout=3600)
         wall = time.monotonic() - start
+        write_text(out / f"handwritten{i}.log", done.stdout + done.stderr)
         found = HANDWRITTEN.search(done.stdout)
         if done.returncode != 0 or not found:
             raise RuntimeError(f"hand-written triaxial failed:\n{done.stdout[-2000:]}{done.stderr[-2000:]}")
         handwritten = int(found.group(1)) * int(found.group(2)) / wall
         pairs.append({"toolkit_particle_steps_per_s": toolkit,
                       "handwritten_particle_steps_per_s": handwritten,
+                      "toolkit_steps": record["steps"], "handwritten_steps": int(found.group(2)),
                       "cost_ratio": handwritten / toolkit})
         print(f"triaxial pair {i}: toolkit {toolkit:.3g}, hand-written {handwritten:.3g} "
               f"particle-steps/s", file=sys.stderr)

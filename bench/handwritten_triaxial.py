@@ -37,10 +37,21 @@ O.engines = [
     NewtonIntegrator(damping=p["local_damping"]),
 ]
 O.dt = p["timestep_safety"] * PWaveTimeStep()
+
+
+def stresses():
+    sx = -0.5 * (triax.stress(triax.wall_left_id)[0] + triax.stress(triax.wall_right_id)[0])
+    sy = -0.5 * (triax.stress(triax.wall_bottom_id)[1] + triax.stress(triax.wall_top_id)[1])
+    sz = -0.5 * (triax.stress(triax.wall_back_id)[2] + triax.stress(triax.wall_front_id)[2])
+    return sy, 0.5 * (sx + sz)
+
+
 while True:
     O.run(500, True)
-    if unbalancedForce() < 0.01 and abs(triax.meanStress + s3) < 0.01 * s3:
+    s1, s3_now = stresses()
+    if unbalancedForce() < 0.01 and abs(s1 - s3) < 0.01 * s3 and abs(s3_now - s3) < 0.01 * s3:
         break
+consolidation = O.iter
 setContactFriction(math.atan(p["friction"]))
 cohesion.setCohesionNow = True
 O.step()
@@ -48,8 +59,15 @@ triax.stressMask = 5
 triax.goal2 = -p["strain_rate"]
 h0 = triax.height
 record = []
-O.engines = O.engines + [PyRunner(iterPeriod=p["record_every"],
-                                  command="record.append((1 - triax.height / h0, triax.stress(3)[1]))")]
-while 1 - triax.height / h0 < p["max_strain"]:
-    O.run(1000, True)
-print("HANDWRITTEN particles %d steps %d" % (n, O.iter))
+
+
+def step():
+    record.append((1 - triax.height / h0, stresses()[0]))
+    if record[-1][0] >= p["max_strain"]:
+        O.pause()
+
+
+O.engines = O.engines + [PyRunner(iterPeriod=p["record_every"], command="step()")]
+O.run()
+O.wait()
+print("HANDWRITTEN particles %d steps %d consolidation %d" % (n, O.iter, consolidation))

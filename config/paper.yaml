@@ -82,9 +82,18 @@ tool:                             # parametric duck-foot sweep (meshes/sweep.py)
     shank_height_m: 0.60
     shank_rake_deg: 10
 
-study:
+study:                            # Figs. 12-14: rake x speed at 20 cm; Fig. 11: 12 cm, 3.6 m/s
   rake_deg: [5, 10, 15, 20, 25, 30]
-  depth_m: [0.12, 0.20]
+  speed_m_s: [2.0, 2.5, 3.0, 3.5, 4.0]
+  depth_m: [0.20]
+  validation:
+    rake_deg: 15
+    speed_m_s: 3.6
+    depth_m: 0.12
+
+passes:
+  output_interval_s: 1.0e-3       # 1 kHz force record
+  vtk_interval_s: 0
 
 engines:
   yade_threads: 1

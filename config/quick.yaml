@@ -77,7 +77,12 @@ tool:
 
 study:
   rake_deg: [10, 25]
+  speed_m_s: [3.0]
   depth_m: [0.08, 0.14]
+
+passes:
+  output_interval_s: 1.0e-3
+  vtk_interval_s: 0
 
 engines:
   time_limit_s: 600

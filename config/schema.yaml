@@ -8,7 +8,7 @@ title: DEM tillage workflow configuration
 type: object
 additionalProperties: false
 required: [seed, particles, contact, bond, soil, bin, fill, triaxial, shear_box, calibration, tool,
-           study, engines]
+           study, passes, engines]
 properties:
   seed:
     description: Master random seed; every engine seed is derived from it.
@@ -283,22 +283,45 @@ properties:
         maximum: 0.5
 
   study:
-    description: The parameter grid of the tool passes.
+    description: >-
+      The tool passes: every combination of rake angle, speed and depth, plus an optional
+      single validation condition (the paper's 12 cm at 3.6 m/s).
     type: object
     additionalProperties: false
-    required: [rake_deg, depth_m]
+    required: [rake_deg, speed_m_s, depth_m]
     properties:
       rake_deg:
         type: array
         minItems: 1
         maxItems: 50
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+      speed_m_s:
+        type: array
+        minItems: 1
+        maxItems: 50
+        items: {type: number, minimum: 0.01, maximum: 20}
       depth_m:
         description: Working depths below the soil surface.
         type: array
         minItems: 1
         maxItems: 20
         items: {type: number, minimum: 0.01, maximum: 5}
+      validation:
+        type: object
+        additionalProperties: false
+        required: [rake_deg, speed_m_s, depth_m]
+        properties:
+          rake_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+          speed_m_s: {type: number, minimum: 0.01, maximum: 20}
+          depth_m: {type: number, minimum: 0.01, maximum: 5}
+
+  passes:
+    description: How each tool pass (LIGGGHTS) is recorded.
+    type: object
+    additionalProperties: false
+    properties:
+      output_interval_s: {type: number, minimum: 1.0e-6, maximum: 1.0e-3, default: 1.0e-3, description: Force sampling interval (1 kHz or finer).}
+      vtk_interval_s: {type: number, minimum: 0, maximum: 10, default: 0, description: VTK dump interval; 0 for none.}
 
   engines:
     description: How the engines run.

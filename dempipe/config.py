@@ -221,12 +221,12 @@ def _tool_checks(tool: dict, study: dict, bin_cfg: dict) -> list[str]:
     if geometry["wing_span_m"] >= bin_cfg["width_m"]:
         problems.append(f"tool.geometry.wing_span_m: value {geometry['wing_span_m']} is not less "
                         f"than bin.width_m = {bin_cfg['width_m']}; allowed: a tool narrower than the bin")
-    for rake in study["rake_deg"]:
+    for rake in study_values(study, "rake_deg"):
         try:
             SweepGeometry(**{**geometry, "rake_deg": rake}).check()
         except GeometryError as exc:
             problems.append(f"study.rake_deg: value {rake} makes no sweep ({exc})")
-    deepest = max(study["depth_m"])
+    deepest = max(study_values(study, "depth_m"))
     if deepest >= bin_cfg["soil_depth_m"]:
         problems.append(f"study.depth_m: value {deepest} is not less than bin.soil_depth_m = "
                         f"{bin_cfg['soil_depth_m']}; allowed: depths inside the soil")
@@ -234,6 +234,23 @@ def _tool_checks(tool: dict, study: dict, bin_cfg: dict) -> list[str]:
         problems.append(f"tool.geometry.shank_height_m: value {geometry['shank_height_m']} does not "
                         f"rise above the deepest working depth {deepest}; allowed: > {deepest}")
     return problems
+
+
+def study_values(study: dict, key: str) -> list:
+    """Every value of ``key`` the passes use: the grid's and the validation condition's."""
+    values = list(study[key])
+    if "validation" in study:
+        values.append(study["validation"][key])
+    return sorted(set(values))
+
+
+def study_conditions(study: dict) -> list[dict]:
+    """The passes: every grid combination, then the validation condition if not among them."""
+    conditions = [{"rake_deg": r, "speed_m_s": v, "depth_m": d} for r in study["rake_deg"]
+                  for v in study["speed_m_s"] for d in study["depth_m"]]
+    if "validation" in study and study["validation"] not in conditions:
+        conditions.append(dict(study["validation"]))
+    return conditions
 
 
 def inertial_number(strain_rate: float, diameter: float, density: float, pressure: float) -> float:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -28,7 +29,7 @@ def test_lint_is_clean():
     assert "Congratulations, your workflow is in a good condition!" in result.stdout + result.stderr
 
 
-def test_paper_dry_run_is_the_default_and_plans_every_pressure(tmp_path):
+def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path):
     result = snakemake("--dry-run", "--directory", str(tmp_path))
     assert result.returncode == 0, result.stderr
     text = result.stdout + result.stderr
@@ -36,6 +37,9 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure(tmp_path):
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
     for pressure in paper["triaxial"]["confining_pressures_pa"]:
         assert f"results/paper/calibration/iter0/sigma3_pa~{pressure}/curve.csv" in text
+    # Figs. 12-14's grid (6 rake angles x 5 speeds at 20 cm) and Fig. 11's validation pass
+    assert re.search(r"^run_pass\s+31$", text, re.M)
+    assert "results/paper/passes/rake_deg~15/speed_m_s~3.6/depth_m~0.12/force.txt" in text
 
 
 @pytest.mark.parametrize("change, message", [
@@ -76,13 +80,25 @@ def test_quick_dag_end_to_end(tmp_path):
     assert "| iteration | friction |" in (out / "calibration" / "history.md").read_text()
     material = json.loads((out / "calibration" / "material.json").read_text())
     assert material["yade"]["normal_cohesion"] > 0 and material["micro"] == cal["micro"]
+    # Tool passes: every condition, draft positive and deeper is harder at each rake angle.
+    passes = pd.DataFrame(summary["passes"])
+    assert len(passes) == 4 and (passes.draft_mean_n > 0).all()
+    for _, by_rake in passes.groupby("rake_deg"):
+        by_depth = by_rake.sort_values("depth_m")
+        assert by_depth.draft_mean_n.iloc[-1] > by_depth.draft_mean_n.iloc[0]
+    table = pd.read_csv(out / "passes" / "draft.csv")
+    assert list(table.columns[:6]) == ["rake_deg", "speed_m_s", "depth_m", "draft_mean_n",
+                                       "draft_std_n", "draft_ci95_n"]
+    for mesh in ("rake_deg~10", "rake_deg~15", "rake_deg~25"):
+        meta = json.loads((out / "meshes" / mesh / "sweep.json").read_text())
+        assert abs(meta["rake_deg_measured"] - float(mesh.split("~")[1])) < 0.5
     for name, path in summary["figures"].items():
         png = out / path
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000, name
     assert summary["engines"] == {"liggghts": "LIGGGHTS-PUBLIC 3.8.0", "yade": "2023.02a"}
     for stage in summary["performance"].values():
         assert stage["particle_steps_per_s"] > 1e4 and stage["wall_time_s"] > 0
-    for folder in (out / "soil_bin", out / "calibration", out / "shear_box"):
+    for folder in (out / "soil_bin", out / "calibration", out / "shear_box", out / "passes"):
         assert not [p for p in folder.rglob(".*-run-*")], "staging folders left behind"
     # A second run has nothing to do.
     again = snakemake("--cores", "2", "--configfile", str(config), "--directory", str(tmp_path), "-n")

@@ -1,5 +1,6 @@
 # Config loading and validation (before any job starts), output naming, input functions.
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -8,7 +9,7 @@ sys.path.insert(0, workflow.basedir)
 from calibration.iteration import chosen_iteration_dir
 from calibration.loop import Settings
 from calibration.targets import resolve_target
-from dempipe.config import config_name, read_yaml, validate_config
+from dempipe.config import config_name, read_yaml, study_conditions, study_values, validate_config
 from dempipe.naming import format_value, run_name
 from meshes.sweep import SweepGeometry
 
@@ -45,7 +46,14 @@ FIGURES = {
 
 # Tool meshes: the user's CAD file replaces the parametric sweep; otherwise one sweep per rake.
 ELEMENT_SIZE_M = CFG["tool"].get("element_size_m", CFG["particles"]["radius_min_m"])
-RAKES = {format_value(r): r for r in sorted({CFG["tool"]["geometry"]["rake_deg"], *CFG["study"]["rake_deg"]})}
+RAKES = {
+    format_value(r): r
+    for r in sorted({CFG["tool"]["geometry"]["rake_deg"], *study_values(CFG["study"], "rake_deg")})
+}
+DEEPEST_M = max(study_values(CFG["study"], "depth_m"))
+
+# Passes, named by their condition: rake_deg~B/speed_m_s~V/depth_m~D.
+CONDITIONS = {run_name(**c): c for c in study_conditions(CFG["study"])}
 if "cad" in CFG["tool"]:
     TOOL_MESH = f"{OUT}/meshes/cad/tool.stl"
     TOOL_TITLE = f"tool from {Path(CFG['tool']['cad']['file']).name}"
@@ -60,7 +68,13 @@ wildcard_constraints:
     pressure="|".join(PRESSURES),
     stress="|".join(NORMAL_STRESSES),
     iteration=r"\d+",
-    rake="|".join(RAKES),
+    rake="|".join(re.escape(name) for name in RAKES),
+    condition="|".join(re.escape(name) for name in CONDITIONS),
+
+
+def tool_mesh(rake):
+    """The mesh a pass at this rake angle uses: the CAD tool, or the sweep of that rake."""
+    return TOOL_MESH if "cad" in CFG["tool"] else f"{OUT}/meshes/rake_deg~{format_value(rake)}/sweep.stl"
 
 
 def sweep_geometry(rake_name):
@@ -74,6 +88,7 @@ def final_outputs():
         f"{OUT}/soil_bin/packing.json",
         f"{OUT}/calibration/material.json",
         *MESHES,
+        f"{OUT}/passes/draft.csv",
         *FIGURES.values(),
         f"{OUT}/summary.json",
     ]
@@ -132,6 +147,8 @@ def provenance_records(wildcards):
             records[f"triaxial {folder.name} {name}"] = str(folder / name / "provenance.json")
     for name in NORMAL_STRESSES:
         records[f"shear box {name}"] = f"{OUT}/shear_box/{name}/provenance.json"
+    for name in CONDITIONS:
+        records[f"pass {name}"] = f"{OUT}/passes/{name}/provenance.json"
     return records
 
 
@@ -140,6 +157,7 @@ def summary_inputs(wildcards):
         "packing": rules.bin_packing.output.summary,
         "material": rules.calibration_result.output.material,
         "shear_fit": rules.shear_box_fit.output.fit,
+        "drafts": rules.draft_table.output.table,
         **FIGURES,
         **provenance_records(wildcards),
     }

@@ -10,7 +10,7 @@ rule sweep_mesh:
     params:
         geometry=lambda wildcards: sweep_geometry(wildcards.rake),
         element_size=ELEMENT_SIZE_M,
-        depth=max(CFG["study"]["depth_m"]),
+        depth=DEEPEST_M,
     log:
         f"{OUT}/logs/sweep_mesh/rake_deg~{{rake}}.log",
     run:
@@ -26,7 +26,7 @@ rule cad_mesh:
     params:
         cad=lambda wildcards: CFG["tool"]["cad"],
         element_size=ELEMENT_SIZE_M,
-        depth=max(CFG["study"]["depth_m"]),
+        depth=DEEPEST_M,
     log:
         f"{OUT}/logs/cad_mesh.log",
     run:
@@ -68,7 +68,7 @@ rule figure_tool_in_bin:
         ),
     params:
         bin=CFG["bin"],
-        depth=max(CFG["study"]["depth_m"]),
+        depth=DEEPEST_M,
     log:
         f"{OUT}/logs/figure_tool_in_bin.log",
     run:

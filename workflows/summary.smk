@@ -18,6 +18,7 @@ rule summary:
             packing_path=input.packing,
             material_path=input.material,
             shear_fit_path=input.shear_fit,
+            drafts_path=input.drafts,
             figure_paths={name: input[name] for name in FIGURES},
             provenance_paths={k: input[k] for k in provenance_records(wildcards)},
         )

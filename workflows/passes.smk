@@ -1,0 +1,117 @@
+# Tool passes through the settled bin (LIGGGHTS), one job per study condition, then the
+# draft table. Every pass reads the same restart: the bin is settled once.
+from analysis.draft import tabulate_drafts
+from dempipe.passes import place_for_pass, render_pass, write_pass_draft
+from dempipe.stage import run_input
+
+
+rule place_tool:
+    input:
+        mesh=lambda wildcards: tool_mesh(CONDITIONS[wildcards.condition]["rake_deg"]),
+        packing=rules.bin_packing.output.summary,
+    output:
+        stl=f"{OUT}/passes/{{condition}}/tool.stl",
+        placement=f"{OUT}/passes/{{condition}}/tool.json",
+    params:
+        bin=CFG["bin"],
+        depth=lambda wildcards: CONDITIONS[wildcards.condition]["depth_m"],
+        gap=CFG["particles"]["radius_max_m"],
+    log:
+        f"{OUT}/logs/place_tool/{{condition}}.log",
+    run:
+        place_for_pass(
+            input.mesh, input.packing, output.stl, bin_cfg=params.bin, depth=params.depth, gap=params.gap
+        )
+
+
+rule render_pass:
+    input:
+        stl=rules.place_tool.output.stl,
+        placement=rules.place_tool.output.placement,
+    output:
+        deck=f"{OUT}/passes/{{condition}}/pass.in",
+        context=f"{OUT}/passes/{{condition}}/pass.in.context.json",
+    params:
+        particles=CFG["particles"],
+        contact=CFG["contact"],
+        bin=CFG["bin"],
+        fill=CFG["fill"],
+        passes=CFG["passes"],
+        speed=lambda wildcards: CONDITIONS[wildcards.condition]["speed_m_s"],
+        end_clearance=2 * CFG["particles"]["radius_max_m"],
+    log:
+        f"{OUT}/logs/render_pass/{{condition}}.log",
+    run:
+        render_pass(
+            input.stl,
+            output.deck,
+            particles=params.particles,
+            contact=params.contact,
+            bin_cfg=params.bin,
+            fill=params.fill,
+            passes=params.passes,
+            speed=params.speed,
+            end_clearance=params.end_clearance,
+        )
+
+
+rule run_pass:
+    input:
+        deck=rules.render_pass.output.deck,
+        context=rules.render_pass.output.context,
+        restart=rules.fill_bin.output.restart,
+        tool=rules.place_tool.output.stl,
+    output:
+        force=f"{OUT}/passes/{{condition}}/force.txt",
+        provenance=f"{OUT}/passes/{{condition}}/provenance.json",
+    params:
+        seed=CFG["seed"],
+        ranks=CFG["engines"]["liggghts_ranks"],
+    log:
+        f"{OUT}/logs/run_pass/{{condition}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/run_pass/{{condition}}.tsv"
+    resources:
+        runtime=RUNTIME_MIN,
+        mem_mb=2000,
+        tasks=CFG["engines"]["liggghts_ranks"],
+    run:
+        run_input(
+            "liggghts",
+            input.deck,
+            outputs={"force_file": output.force},
+            inputs={"restart_file": input.restart, "tool_file": input.tool},
+            log_path=log[0],
+            provenance_path=output.provenance,
+            seed=params.seed,
+            time_limit_s=TIME_LIMIT_S,
+            ranks=params.ranks,
+        )
+
+
+rule pass_draft:
+    input:
+        force=rules.run_pass.output.force,
+        tool=rules.place_tool.output.stl,
+    output:
+        summary=f"{OUT}/passes/{{condition}}/draft.json",
+    params:
+        condition=lambda wildcards: CONDITIONS[wildcards.condition],
+        bin_length=CFG["bin"]["length_m"],
+    log:
+        f"{OUT}/logs/pass_draft/{{condition}}.log",
+    run:
+        write_pass_draft(
+            input.force, input.tool, output.summary, condition=params.condition, bin_length=params.bin_length
+        )
+
+
+rule draft_table:
+    input:
+        [f"{OUT}/passes/{name}/draft.json" for name in CONDITIONS],
+    output:
+        table=f"{OUT}/passes/draft.csv",
+    log:
+        f"{OUT}/logs/draft_table.log",
+    run:
+        tabulate_drafts(input, output.table)
