@@ -2,9 +2,12 @@
 
 The bed height is what a ruler laid on the surface would read: the bin floor is cut into
 square columns one largest-particle diameter wide and the highest particle top in each column
-is averaged. Bulk density is then the total particle mass over bin area times that height.
-The solid-fraction profile uses the exact volume of each sphere between two horizontal planes,
-so it has no binning error from spheres that straddle a slice.
+is averaged. The bulk density, packing fraction, porosity and void ratio are those of the
+bed's core: the full bin area between one largest diameter above the floor and one below that
+surface, where neither the floor's ordering nor the rough surface counts (with 62 mm spheres
+the surface alone would lower a 0.8 m bed's average by several per cent). The whole bed's
+figures under the ruler height are reported beside them (``bed_*``). Volumes are exact: each
+sphere counts with its volume between the two planes, so nothing depends on binning.
 """
 
 from __future__ import annotations
@@ -84,14 +87,16 @@ def packing_summary(frame: pd.DataFrame, length: float, width: float,
         raise DumpError("the bed holds no particles")
     cell = 2.0 * float(frame.radius.max())
     height = bed_height(frame.x, frame.y, frame.z + frame.radius, length, width, cell)
+    if height <= 3 * cell:
+        raise DumpError(f"the bed ({height:.3g} m) is under three largest diameters deep: it has "
+                        "no core to measure")
     volume = length * width * height
-    solid = float((4.0 / 3.0 * math.pi * frame.radius**3).sum())
-    fraction = solid / volume
-    bulk = float(frame.mass.sum()) / volume
-    # Core: one largest diameter away from the floor and the surface, free of both walls' effect.
-    core = slab_volume(frame.z, frame.radius, cell, height - cell).sum()
-    core_fraction = (float(core / (length * width * (height - 2 * cell)))
-                     if height > 3 * cell else None)
+    sphere_volume = 4.0 / 3.0 * math.pi * frame.radius**3
+    solid_density = frame.mass / sphere_volume
+    core_solid = slab_volume(frame.z, frame.radius, cell, height - cell)
+    core_volume = length * width * (height - 2 * cell)
+    fraction = float(core_solid.sum() / core_volume)
+    bulk = float((core_solid * solid_density).sum() / core_volume)
     return {
         "particles": int(len(frame)),
         "bed_height_m": height,
@@ -99,9 +104,10 @@ def packing_summary(frame: pd.DataFrame, length: float, width: float,
         "target_bulk_density_kg_m3": target_bulk_density,
         "bulk_density_error": bulk / target_bulk_density - 1.0,
         "packing_fraction": fraction,
-        "core_packing_fraction": core_fraction,
         "porosity": 1.0 - fraction,
         "void_ratio": (1.0 - fraction) / fraction,
+        "bed_bulk_density_kg_m3": float(frame.mass.sum()) / volume,
+        "bed_packing_fraction": float(sphere_volume.sum()) / volume,
     }
 
 

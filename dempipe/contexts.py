@@ -52,10 +52,9 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_
     target_fraction = min(soil["bulk_density_kg_m3"] / particles["density_kg_m3"], 0.64)
     column = bin_cfg["soil_depth_m"] * target_fraction / fill["insertion_volume_fraction"]
     r_max = particles["radius_max_m"]
-    steps_per_check = max(1, round(fill["check_interval_s"] / fill["timestep_s"]))
-    checks = max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"]))
     return {
         **soil_model_context(particles, contact_cfg, bin_cfg, fill["timestep_s"]),
+        **_settling(fill),
         # room for a tool pass: a tool up to half the bin long ahead of x = 0, up to 2 m above
         "box_xlo": -(0.5 * bin_cfg["length_m"] + 0.1),
         "box_xhi": bin_cfg["length_m"] + 0.1,
@@ -66,13 +65,35 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_
         "mass_fraction": 1.0 / len(radii),
         "density": particles["density_kg_m3"],
         "insertion_fraction": fill["insertion_volume_fraction"],
-        "ke_threshold": fill["settle_kinetic_energy_j"],
-        "steps_per_check": steps_per_check,
-        "max_checks": checks,
         "seeds": liggghts_seeds(seed, len(radii) + 2),
+    }
+
+
+def _settling(fill: dict) -> dict:
+    """Context of ``liggghts/settle.in.j2``: settle in checks until the bed is at rest."""
+    return {
+        "ke_threshold": fill["settle_kinetic_energy_j"],
+        "steps_per_check": max(1, round(fill["check_interval_s"] / fill["timestep_s"])),
+        "max_checks": max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"])),
         "particles_file": "particles.txt",
         "restart_file": "settled.restart",
     }
+
+
+def densify_context(particles: dict, contact_cfg: dict, bin_cfg: dict, fill: dict, *,
+                    solid_density: float) -> dict:
+    """Context of ``liggghts/densify.in.j2``: the settled bed with a corrected solid density."""
+    return {
+        **soil_model_context(particles, contact_cfg, bin_cfg, fill["timestep_s"]),
+        **_settling(fill),
+        "density": solid_density,
+        "restart_in": "fill.restart",
+    }
+
+
+def corrected_density(solid_density: float, measured_bulk: float, target_bulk: float) -> float:
+    """Solid density that gives the target bulk density at the measured packing fraction."""
+    return solid_density * target_bulk / measured_bulk
 
 
 def pass_context(particles: dict, contact_cfg: dict, bin_cfg: dict, fill: dict, *,

@@ -40,7 +40,7 @@ def test_lattice_packing_is_pi_over_six():
     summary = packing_summary(frame, 4.0, 4.0, target_bulk_density=1.0)
     assert summary["bed_height_m"] == pytest.approx(4.0)
     assert summary["packing_fraction"] == pytest.approx(math.pi / 6)
-    assert summary["core_packing_fraction"] == pytest.approx(math.pi / 6)
+    assert summary["bed_packing_fraction"] == pytest.approx(math.pi / 6)
     assert summary["porosity"] == pytest.approx(1 - math.pi / 6)
     assert summary["bulk_density_kg_m3"] == pytest.approx(math.pi / 6)
 

@@ -15,6 +15,7 @@ from calibration.shear_box import read_shear_curve, summarise_shear
 from calibration.triaxial import read_curve, summarise_curve
 from dempipe.contexts import (fill_context, pass_context, shear_box_context, triaxial_context,
                               yade_material)
+from dempipe.soil_bin import render_densify
 from dempipe.stage import render_input, run_input
 from meshes.sweep import SweepGeometry
 from meshes.tool import make_sweep, place_tool
@@ -42,13 +43,43 @@ def settled_bed(tmp_path_factory, quick):
     return folder, record, summary
 
 
+@pytest.fixture(scope="module")
+def corrected_bed(tmp_path_factory, quick, settled_bed):
+    soil, _, _ = settled_bed
+    folder = tmp_path_factory.mktemp("corrected")
+    render_densify(soil / "packing.json", folder / "densify.in", particles=quick["particles"],
+                   contact=quick["contact"], bin_cfg=quick["bin"], fill=quick["fill"],
+                   target_bulk_density=quick["soil"]["bulk_density_kg_m3"])
+    record = run_input("liggghts", folder / "densify.in",
+                       outputs={"particles_file": folder / "particles.txt",
+                                "restart_file": folder / "settled.restart"},
+                       inputs={"restart_in": soil / "settled.restart"},
+                       log_path=folder / "densify.log", provenance_path=folder / "provenance.json",
+                       seed=quick["seed"], time_limit_s=300)
+    summary = tabulate_bed(folder / "particles.txt", folder / "packing.json", folder / "profile.csv",
+                           length=quick["bin"]["length_m"], width=quick["bin"]["width_m"],
+                           target_bulk_density=quick["soil"]["bulk_density_kg_m3"],
+                           slice_height=quick["particles"]["radius_min_m"])
+    return folder, record, summary
+
+
+def test_density_correction_brings_the_bed_to_the_target_bulk_density(settled_bed, corrected_bed):
+    _, _, before = settled_bed
+    _, record, after = corrected_bed
+    assert record["reported"]["settled"] == 1 and record["particles"] == before["particles"]
+    # the packing stays as it settled; the solid density takes the bulk density to the target
+    assert after["packing_fraction"] == pytest.approx(before["packing_fraction"], abs=0.005)
+    assert abs(after["bulk_density_error"]) < 0.03
+    assert abs(before["bulk_density_error"]) > abs(after["bulk_density_error"])
+
+
 def test_bed_settles_to_a_random_packing(settled_bed, quick):
     folder, record, summary = settled_bed
     assert record["reported"]["settled"] == 1
     assert record["reported"]["kinetic_energy_per_particle_j"] < quick["fill"]["settle_kinetic_energy_j"]
     # Random packings of frictional spheres in a box hold 0.55-0.64 solid; walls and the rough
     # surface lower the bed average a little below the core value.
-    assert 0.50 < summary["packing_fraction"] < summary["core_packing_fraction"] < 0.66
+    assert 0.50 < summary["bed_packing_fraction"] < summary["packing_fraction"] < 0.66
     density = quick["particles"]["density_kg_m3"]
     # masses in the dump carry six digits
     assert summary["bulk_density_kg_m3"] == pytest.approx(summary["packing_fraction"] * density, rel=1e-5)
@@ -162,9 +193,9 @@ def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_materia
 
 
 @pytest.fixture(scope="module")
-def passes(tmp_path_factory, quick, settled_bed):
+def passes(tmp_path_factory, quick, corrected_bed):
     """Two passes of the quick sweep through the one settled bed, at the study's two depths."""
-    soil, _, packing = settled_bed
+    soil, _, packing = corrected_bed
     folder = tmp_path_factory.mktemp("passes")
     geometry = SweepGeometry(**{**quick["tool"]["geometry"], "rake_deg": 25.0})
     make_sweep(geometry, folder / "sweep.stl", element_size=quick["particles"]["radius_min_m"],
@@ -201,8 +232,8 @@ def test_pass_draft_is_positive_and_rises_with_depth(passes):
     assert s_high["draft_mean_n"] > s_low["draft_mean_n"]
 
 
-def test_passes_reuse_one_settled_bed_and_record_the_force_at_1khz(passes, settled_bed):
-    soil, fill_record, _ = settled_bed
+def test_passes_reuse_one_settled_bed_and_record_the_force_at_1khz(passes, corrected_bed):
+    soil, fill_record, _ = corrected_bed
     restart_hash = fill_record["outputs_sha256"]["settled.restart"]
     for series, _, record in passes.values():
         assert record["inputs_sha256"]["settled.restart"] == restart_hash

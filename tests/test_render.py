@@ -8,8 +8,9 @@ import re
 
 import pytest
 
-from dempipe.contexts import (fill_context, initial_micro, liggghts_seeds, pass_context,
-                              shear_box_context, triaxial_context, yade_material)
+from dempipe.contexts import (corrected_density, densify_context, fill_context, initial_micro,
+                              liggghts_seeds, pass_context, shear_box_context, triaxial_context,
+                              yade_material)
 from dempipe.render import RenderError, render, render_to
 from tests.conftest import ROOT
 
@@ -73,15 +74,25 @@ def pass_deck(config):
         front_start=-0.04, travel=1.1, output_interval_s=1e-3, vtk_interval_s=0.05))
 
 
+def densify_deck(config):
+    return render("liggghts/densify.in.j2", densify_context(
+        config["particles"], config["contact"], config["bin"], config["fill"], solid_density=3206.0))
+
+
+def test_densify_deck_sets_the_corrected_density(quick):
+    assert "set             type 1 density 3206.0" in densify_deck(quick)
+    assert corrected_density(3080.0, 1777.2, 1850.0) == pytest.approx(3080.0 * 1850.0 / 1777.2)
+
+
 def test_pass_deck_matches_golden(quick):
     check_golden("pass_quick.in", pass_deck(quick))
 
 
-@pytest.mark.parametrize("deck", [fill_deck, pass_deck])
+@pytest.mark.parametrize("deck", [fill_deck, pass_deck, densify_deck])
 def test_liggghts_decks_use_only_known_commands(quick, deck):
     for line in deck(quick).splitlines():
         if line.strip() and not line.startswith("#"):
-            assert line.split()[0] in LIGGGHTS_COMMANDS | {"read_restart"}, line
+            assert line.split()[0] in LIGGGHTS_COMMANDS | {"read_restart", "set"}, line
 
 
 def test_pass_deck_moves_the_tool_the_requested_distance(quick):

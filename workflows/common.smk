@@ -70,6 +70,7 @@ wildcard_constraints:
     iteration=r"\d+",
     rake="|".join(re.escape(name) for name in RAKES),
     condition="|".join(re.escape(name) for name in CONDITIONS),
+    bed="fill|corrected",
 
 
 def tool_mesh(rake):
@@ -85,7 +86,7 @@ def final_outputs():
     # The bin and the calibration are independent: asking for both lets them run side by side
     # before the summary, which waits for the calibration's checkpoints.
     return [
-        f"{OUT}/soil_bin/packing.json",
+        BED_PACKING,
         f"{OUT}/calibration/material.json",
         *MESHES,
         f"{OUT}/passes/draft.csv",
@@ -122,6 +123,9 @@ def calibration_fits(wildcards):
 
 
 CALIBRATION_DIR = f"{OUT}/calibration"
+# The bed every pass starts from: settled, then density-corrected.
+BED_PACKING = f"{OUT}/soil_bin/corrected/packing.json"
+BED_RESTART = f"{OUT}/soil_bin/corrected/settled.restart"
 
 
 def shear_curves(wildcards):
@@ -140,7 +144,10 @@ def chosen_curves(material_path):
 
 def provenance_records(wildcards):
     """Provenance of every engine run, keyed by stage name, for the summary's performance part."""
-    records = {"fill_bin": f"{OUT}/soil_bin/fill.provenance.json"}
+    records = {
+        "fill_bin": f"{OUT}/soil_bin/fill/provenance.json",
+        "densify_bin": f"{OUT}/soil_bin/corrected/provenance.json",
+    }
     for fit in calibration_fits(wildcards):
         folder = Path(fit).parent
         for name in PRESSURES:
@@ -154,7 +161,7 @@ def provenance_records(wildcards):
 
 def summary_inputs(wildcards):
     return {
-        "packing": rules.bin_packing.output.summary,
+        "packing": BED_PACKING,
         "material": rules.calibration_result.output.material,
         "shear_fit": rules.shear_box_fit.output.fit,
         "drafts": rules.draft_table.output.table,

@@ -1,14 +1,14 @@
 # Tool passes through the settled bin (LIGGGHTS), one job per study condition, then the
 # draft table. Every pass reads the same restart: the bin is settled once.
 from analysis.draft import tabulate_drafts
-from dempipe.passes import place_for_pass, render_pass, write_pass_draft
+from dempipe.soil_bin import place_for_pass, render_pass, write_pass_draft
 from dempipe.stage import run_input
 
 
 rule place_tool:
     input:
         mesh=lambda wildcards: tool_mesh(CONDITIONS[wildcards.condition]["rake_deg"]),
-        packing=rules.bin_packing.output.summary,
+        packing=BED_PACKING,
     output:
         stl=f"{OUT}/passes/{{condition}}/tool.stl",
         placement=f"{OUT}/passes/{{condition}}/tool.json",
@@ -59,7 +59,7 @@ rule run_pass:
     input:
         deck=rules.render_pass.output.deck,
         context=rules.render_pass.output.context,
-        restart=rules.fill_bin.output.restart,
+        restart=BED_RESTART,
         tool=rules.place_tool.output.stl,
     output:
         force=f"{OUT}/passes/{{condition}}/force.txt",

@@ -1,4 +1,4 @@
-"""Stages of one tool pass: place the tool, render the deck, summarise the draft."""
+"""Stages of the soil bin: correct the bed's density, place the tool, render a pass, read its draft."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import json
 
 from analysis.draft import read_force_series, summarise_draft
 from dempipe.atomic import write_json
-from dempipe.contexts import pass_context
+from dempipe.contexts import corrected_density, densify_context, pass_context
 from dempipe.stage import render_input
 from meshes.tool import metadata_path, place_tool
 
@@ -14,6 +14,15 @@ from meshes.tool import metadata_path, place_tool
 def _read_json(path) -> dict:
     with open(path, encoding="utf-8") as fh:
         return json.load(fh)
+
+
+def render_densify(packing_path, out, *, particles: dict, contact: dict, bin_cfg: dict,
+                   fill: dict, target_bulk_density: float) -> None:
+    """The density-correction deck for a bed whose packing was measured in ``packing_path``."""
+    measured = _read_json(packing_path)["bulk_density_kg_m3"]
+    density = corrected_density(particles["density_kg_m3"], measured, target_bulk_density)
+    render_input("liggghts/densify.in.j2", densify_context(particles, contact, bin_cfg, fill,
+                                                           solid_density=density), out)
 
 
 def place_for_pass(mesh_path, packing_path, out_stl, *, bin_cfg: dict, depth: float,
