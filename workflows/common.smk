@@ -41,6 +41,8 @@ FIGURES = {
         "fig06_stress_strain",
         "fig07_specimen_bonds",
         "fig08_mohr_circles",
+        "fig11_draft_validation",
+        "fig12_draft_speeds",
     )
 }
 
@@ -54,6 +56,15 @@ DEEPEST_M = max(study_values(CFG["study"], "depth_m"))
 
 # Passes, named by their condition: rake_deg~B/speed_m_s~V/depth_m~D.
 CONDITIONS = {run_name(**c): c for c in study_conditions(CFG["study"])}
+# Fig. 11: the validation pass, or the first grid condition without one.
+VALIDATION = run_name(**CFG["study"].get("validation", study_conditions(CFG["study"])[0]))
+# Fig. 12: every speed at the grid's deepest depth and the grid rake nearest the tool's.
+SPEED_DEPTH_M = max(CFG["study"]["depth_m"])
+SPEED_RAKE_DEG = min(CFG["study"]["rake_deg"], key=lambda r: abs(r - CFG["tool"]["geometry"]["rake_deg"]))
+SPEED_SERIES = {
+    v: run_name(rake_deg=SPEED_RAKE_DEG, speed_m_s=v, depth_m=SPEED_DEPTH_M)
+    for v in CFG["study"]["speed_m_s"]
+}
 if "cad" in CFG["tool"]:
     TOOL_MESH = f"{OUT}/meshes/cad/tool.stl"
     TOOL_TITLE = f"tool from {Path(CFG['tool']['cad']['file']).name}"

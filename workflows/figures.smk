@@ -1,4 +1,5 @@
-# Calibration figures (paper Figs. 5-8), drawn from the tables on disk.
+# Calibration figures (paper Figs. 5-8) and pass figures (Figs. 11, 12), drawn from files on disk.
+from analysis.figures import plot_draft_series
 from calibration.figures import plot_mohr, plot_shear_box, plot_stress_strain, render_specimen
 
 
@@ -69,3 +70,41 @@ rule figure_specimen:
     run:
         chosen = chosen_iteration_dir(input.material, CALIBRATION_DIR) / params.pressure
         render_specimen(chosen / "spheres.csv", chosen / "bonds.csv", output[0])
+
+
+rule figure_draft_validation:
+    input:
+        force=f"{OUT}/passes/{VALIDATION}/force.txt",
+    output:
+        report(
+            FIGURES["fig11_draft_validation"],
+            caption="report/fig11_draft_validation.rst",
+            category="Passes",
+        ),
+    params:
+        title=f"Draft at {CONDITIONS[VALIDATION]['depth_m']:g} m, "
+        f"{CONDITIONS[VALIDATION]['speed_m_s']:g} m/s, rake {CONDITIONS[VALIDATION]['rake_deg']:g} deg",
+    log:
+        f"{OUT}/logs/figure_draft_validation.log",
+    run:
+        plot_draft_series(
+            {"DEM": input.force}, output[0], title=params.title, note="no measured soil-bin series supplied"
+        )
+
+
+rule figure_draft_speeds:
+    input:
+        [f"{OUT}/passes/{name}/force.txt" for name in SPEED_SERIES.values()],
+    output:
+        report(
+            FIGURES["fig12_draft_speeds"],
+            caption="report/fig12_draft_speeds.rst",
+            category="Passes",
+        ),
+    params:
+        labels=[f"{speed:g} m/s" for speed in SPEED_SERIES],
+        title=f"Draft at {SPEED_DEPTH_M:g} m depth, rake {SPEED_RAKE_DEG:g} deg",
+    log:
+        f"{OUT}/logs/figure_draft_speeds.log",
+    run:
+        plot_draft_series(dict(zip(params.labels, input)), output[0], title=params.title)
