@@ -68,7 +68,8 @@ def test_quick_dag_end_to_end(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     bed = summary["soil_bin"]
     assert 0.36 < bed["porosity"] < 0.5 and 100 < bed["particles"]
-    assert 1500 < bed["bulk_density_kg_m3"] < 2000
+    # the density correction brings the bed to the target bulk density
+    assert bed["bulk_density_kg_m3"] == pytest.approx(bed["target_bulk_density_kg_m3"], rel=0.03)
     # The calibration loop, run for real, reaches the paper's soil within its tolerance.
     cal = summary["calibration"]
     assert cal["converged"] and cal["iterations"] <= 6
@@ -92,6 +93,8 @@ def test_quick_dag_end_to_end(tmp_path):
     for mesh in ("rake_deg~10", "rake_deg~15", "rake_deg~25"):
         meta = json.loads((out / "meshes" / mesh / "sweep.json").read_text())
         assert abs(meta["rake_deg_measured"] - float(mesh.split("~")[1])) < 0.5
+    assert {"fig02_tool_mesh", "fig05_shear_box", "fig06_stress_strain", "fig07_specimen_bonds",
+            "fig08_mohr_circles", "fig11_draft_validation", "fig12_draft_speeds"} <= set(summary["figures"])
     for name, path in summary["figures"].items():
         png = out / path
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000, name
