@@ -17,13 +17,12 @@ the 95 % interval is t(0.975, 9) = 2.262 standard errors of their mean.
 
 from __future__ import annotations
 
-import json
 import math
 
 import numpy as np
 import pandas as pd
 
-from dempipe.atomic import write_csv
+from dempipe.atomic import read_json, write_csv
 
 FORCE_COLUMNS = ("time_s", "tool_front_x_m", "fx_n", "fy_n", "fz_n")
 BATCHES = 10
@@ -87,29 +86,9 @@ def summarise_draft(series: pd.DataFrame, *, tool_length: float, depth: float,
     }
 
 
-def pool_replicates(summaries: list[dict]) -> dict:
-    """Replicates (different packing seeds) pooled: mean of means, CI from their spread."""
-    means = np.array([s["draft_mean_n"] for s in summaries])
-    if means.size == 1:
-        return {**summaries[0], "replicates": 1}
-    # Student t(0.975, n - 1) for n replicates; beyond six, the ten-batch value (conservative)
-    t = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571}.get(means.size - 1, 2.262)
-    return {
-        "draft_mean_n": float(means.mean()),
-        "draft_std_n": float(np.mean([s["draft_std_n"] for s in summaries])),
-        "draft_ci95_n": t * float(means.std(ddof=1)) / math.sqrt(means.size),
-        "vertical_mean_n": float(np.mean([s["vertical_mean_n"] for s in summaries])),
-        "side_mean_n": float(np.mean([s["side_mean_n"] for s in summaries])),
-        "replicates": int(means.size),
-    }
-
-
 def tabulate_drafts(summary_paths, table_path) -> pd.DataFrame:
     """The draft table over the study: one row per condition (one replicate each, for now)."""
-    rows = []
-    for path in summary_paths:
-        with open(path, encoding="utf-8") as fh:
-            rows.append(json.load(fh))
+    rows = [read_json(path) for path in summary_paths]
     columns = ["rake_deg", "speed_m_s", "depth_m", "draft_mean_n", "draft_std_n", "draft_ci95_n",
                "vertical_mean_n", "side_mean_n", "samples"]
     table = pd.DataFrame(rows)[columns].sort_values(["depth_m", "rake_deg", "speed_m_s"],

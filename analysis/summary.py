@@ -2,16 +2,10 @@
 
 from __future__ import annotations
 
-import json
 import os
 
 import pandas as pd
-from dempipe.atomic import write_json
-
-
-def _read_json(path) -> dict:
-    with open(path, encoding="utf-8") as fh:
-        return json.load(fh)
+from dempipe.atomic import read_json, write_json
 
 
 def performance_entry(provenance: dict) -> dict:
@@ -24,10 +18,10 @@ def build_summary(*, config_name: str, packing_path, material_path, shear_fit_pa
                   figure_paths: dict[str, str], provenance_paths: dict[str, str],
                   summary_dir) -> dict:
     """Collect the tables of one run into one dict; figure paths relative to ``summary_dir``."""
-    packing = _read_json(packing_path)
-    material = _read_json(material_path)
-    shear = _read_json(shear_fit_path)
-    provenance = {stage: _read_json(path) for stage, path in provenance_paths.items()}
+    packing = read_json(packing_path)
+    material = read_json(material_path)
+    shear = read_json(shear_fit_path)
+    provenance = {stage: read_json(path) for stage, path in provenance_paths.items()}
     return {
         "config": config_name,
         "soil_bin": {key: packing[key] for key in (

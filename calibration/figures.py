@@ -5,7 +5,6 @@ Each function reads CSV/JSON files and writes one PNG; nothing is plotted from m
 
 from __future__ import annotations
 
-import json
 import math
 
 import matplotlib
@@ -16,12 +15,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from calibration.mohr import mohr_circle  # noqa: E402
-from dempipe.atomic import write_with  # noqa: E402
-
-
-def _read_json(path) -> dict:
-    with open(path, encoding="utf-8") as fh:
-        return json.load(fh)
+from dempipe.atomic import read_json, write_with  # noqa: E402
 
 
 def _save(fig, out) -> None:
@@ -62,7 +56,7 @@ def plot_stress_strain(triaxial_curves: dict[float, str], shear_curves: dict[flo
 
 def plot_mohr(strength_path, fit_path, shear_fit_path, out) -> None:
     """Fig. 8: Mohr circles at failure with the fitted Coulomb line; shear-box line beside it."""
-    strength, fit, shear = pd.read_csv(strength_path), _read_json(fit_path), _read_json(shear_fit_path)
+    strength, fit, shear = pd.read_csv(strength_path), read_json(fit_path), read_json(shear_fit_path)
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for row in strength.itertuples():
         sigma, tau = mohr_circle(row.confining_pressure_pa, row.peak_sigma1_pa)
@@ -84,7 +78,7 @@ def plot_mohr(strength_path, fit_path, shear_fit_path, out) -> None:
 
 def plot_shear_box(shear_curves: dict[float, str], table_path, fit_path, out) -> None:
     """Fig. 5: shear stress vs displacement per normal stress, and the tau-sigma line."""
-    table, fit = pd.read_csv(table_path), _read_json(fit_path)
+    table, fit = pd.read_csv(table_path), read_json(fit_path)
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     for stress, path in sorted(shear_curves.items()):
         curve = pd.read_csv(path)

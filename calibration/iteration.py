@@ -6,20 +6,14 @@ from where it stopped and its history can be rebuilt from the files alone.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pandas as pd
 
 from calibration.loop import Settings, best, converged, propose
 from calibration.mohr import fit_envelope
-from dempipe.atomic import write_csv, write_json, write_text
+from dempipe.atomic import read_json, write_csv, write_json, write_text
 from dempipe.contexts import yade_material
-
-
-def read_json(path) -> dict:
-    with open(path, encoding="utf-8") as fh:
-        return json.load(fh)
 
 
 def fit_iteration(strength_path, micro_path, fit_path, *, iteration: int, target: dict,

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import json
-
 import pandas as pd
 
 from calibration.mohr import fit_coulomb
-from dempipe.atomic import read_table, write_csv, write_json
+from dempipe.atomic import read_json, read_table, write_csv, write_json
 from dempipe.contexts import shear_box_context, yade_material
 from dempipe.stage import render_input
 
@@ -17,8 +15,7 @@ SHEAR_COLUMNS = ("shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_d
 
 def render_shear_box(material_path, out, *, seed: int, particles: dict, contact: dict,
                      bond: dict, shear_box: dict, triaxial: dict, normal_stress: float) -> None:
-    with open(material_path, encoding="utf-8") as fh:
-        micro = json.load(fh)["micro"]
+    micro = read_json(material_path)["micro"]
     material = yade_material(particles, contact, bond, micro)
     render_input("yade/shear_box.py.j2", shear_box_context(seed, particles, material, shear_box,
                                                            triaxial, normal_stress), out)

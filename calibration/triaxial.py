@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import json
-
 import pandas as pd
 
-from dempipe.atomic import read_table, write_csv, write_json
+from dempipe.atomic import read_json, read_table, write_csv, write_json
 from dempipe.contexts import triaxial_context, yade_material
 from dempipe.stage import render_input
 
@@ -35,8 +33,7 @@ def summarise_curve(curve: pd.DataFrame, residual_fraction: float = 0.1) -> dict
 
 def write_run_summary(curve_path, provenance_path, summary_path) -> dict:
     """Summary of one run: strength figures from its curve plus what the engine reported."""
-    with open(provenance_path, encoding="utf-8") as fh:
-        provenance = json.load(fh)
+    provenance = read_json(provenance_path)
     summary = summarise_curve(read_curve(curve_path))
     summary["confining_pressure_pa"] = provenance["parameters"]["sigma3"]
     summary["inertial_number"] = provenance["reported"]["inertial_number"]
@@ -50,11 +47,7 @@ def write_run_summary(curve_path, provenance_path, summary_path) -> dict:
 
 def tabulate_runs(summary_paths, table_path) -> pd.DataFrame:
     """One row per confining pressure, sorted by it."""
-    rows = []
-    for path in summary_paths:
-        with open(path, encoding="utf-8") as fh:
-            rows.append(json.load(fh))
-    table = pd.DataFrame(rows).sort_values("confining_pressure_pa", ignore_index=True)
+    table = pd.DataFrame([read_json(path) for path in summary_paths]).sort_values("confining_pressure_pa", ignore_index=True)
     write_csv(table_path, table)
     return table
 
@@ -62,8 +55,6 @@ def tabulate_runs(summary_paths, table_path) -> pd.DataFrame:
 def render_triaxial(micro_path, out, *, seed: int, particles: dict, contact: dict, bond: dict,
                     triaxial: dict, pressure: float) -> None:
     """Render the triaxial script of one confining pressure for an iteration's micro-parameters."""
-    with open(micro_path, encoding="utf-8") as fh:
-        micro = json.load(fh)
-    material = yade_material(particles, contact, bond, micro)
+    material = yade_material(particles, contact, bond, read_json(micro_path))
     render_input("yade/triaxial.py.j2", triaxial_context(seed, particles, material, triaxial,
                                                          pressure), out)

@@ -17,6 +17,8 @@ from typing import Any
 import jsonschema
 import yaml
 
+from meshes.sweep import GeometryError, SweepGeometry
+
 SCHEMA_PATH = Path(__file__).resolve().parent.parent / "config" / "schema.yaml"
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
 
@@ -210,8 +212,6 @@ def _calibration_checks(calibration: dict, contact_cfg: dict) -> list[str]:
 
 
 def _tool_checks(tool: dict, study: dict, bin_cfg: dict) -> list[str]:
-    from meshes.sweep import GeometryError, SweepGeometry
-
     problems = []
     geometry = tool["geometry"]
     try:

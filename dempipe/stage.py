@@ -7,10 +7,9 @@ are stated once, in the context builder.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
-from dempipe.atomic import write_json
+from dempipe.atomic import read_json, write_json
 from dempipe.render import render_to
 from dempipe.runner import run_engine
 
@@ -27,8 +26,7 @@ def render_input(template: str, context: dict, out: str | Path) -> str:
 
 
 def read_context(input_path: str | Path) -> dict:
-    with open(context_path(input_path), encoding="utf-8") as fh:
-        return json.load(fh)
+    return read_json(context_path(input_path))
 
 
 def run_input(engine: str, input_path: str | Path, *, outputs: dict[str, str | Path],

@@ -6,8 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.draft import (DraftError, batch_means_ci95, pool_replicates, read_force_series,
-                            steady_window, summarise_draft)
+from analysis.draft import (DraftError, batch_means_ci95, read_force_series, steady_window,
+                            summarise_draft)
 
 
 def synthetic_series(mean_draft=800.0, noise=150.0, seed=0, length=2.0, speed=3.0):
@@ -61,10 +61,3 @@ def test_force_file_round_trip_and_bad_header(tmp_path):
     bad.write_text("# time x f\n1 2 3\n")
     with pytest.raises(DraftError, match="expected columns"):
         read_force_series(bad)
-
-
-def test_replicates_pool_to_the_mean_of_means():
-    pooled = pool_replicates([{"draft_mean_n": m, "draft_std_n": 10.0, "vertical_mean_n": 1.0,
-                               "side_mean_n": 0.0} for m in (90.0, 100.0, 110.0)])
-    assert pooled["draft_mean_n"] == pytest.approx(100.0) and pooled["replicates"] == 3
-    assert pooled["draft_ci95_n"] == pytest.approx(4.303 * 10.0 / np.sqrt(3))

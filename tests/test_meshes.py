@@ -6,7 +6,6 @@ Boxes and broken surfaces built here are synthetic test geometry.
 from __future__ import annotations
 
 import json
-import math
 import subprocess
 import sys
 
