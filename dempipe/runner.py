@@ -5,7 +5,7 @@ reads are linked in under fixed names, the engine writes there, and only when th
 judged a success are its outputs renamed to their final paths. A failed run leaves its full
 log and nothing else. Templates talk to the runner through marker lines in the log:
 
-    DEMPIPE progress <fraction 0..1>   progress for the compact status line
+    DEMPIPE progress <fraction> <step> progress (0..1) and time step, for the status line
     DEMPIPE particles <n>              particle count for the provenance record
     DEMPIPE steps <n>                  time steps run
     DEMPIPE done                       the input ran to its end
@@ -33,7 +33,7 @@ from pathlib import Path
 
 from dempipe.atomic import write_json
 
-MARKER = re.compile(r"^DEMPIPE (\w+)(?: (\S+))?\s*$")
+MARKER = re.compile(r"^DEMPIPE (\w+)(?: (\S+))?(?: (\S+))?\s*$")
 NAN_WORD = re.compile(r"(?<![A-Za-z_])[-+]?(nan|inf)(?![A-Za-z_])", re.IGNORECASE)
 TEXT_SUFFIXES = {".csv", ".txt", ".json", ".tsv"}
 TAIL_LINES = 30
@@ -111,26 +111,27 @@ class _LogWatcher:
         if self.version is None and (m := self.engine.version_pattern.search(text)):
             self.version = m.group(1)
         if m := MARKER.match(text):
-            self._marker(m.group(1), m.group(2))
+            self._marker(m.group(1), m.group(2), m.group(3))
             return
         if any(p.search(text) for p in self.engine.failure_patterns):
             self.failures.append(text)
         elif NAN_WORD.search(text) and not text.lstrip().startswith(("print", "fix", "variable")):
             self.nan_lines.append(text)
 
-    def _marker(self, key: str, value: str | None) -> None:
+    def _marker(self, key: str, value: str | None, step: str | None) -> None:
         self.markers[key] = _number(value) if value is not None else True
         if key == "progress" and isinstance(self.markers[key], float):
-            self._progress(self.markers[key])
+            self._progress(self.markers[key], step)
 
-    def _progress(self, fraction: float) -> None:
+    def _progress(self, fraction: float, step: str | None) -> None:
         now = time.monotonic()
         if now - self.last_print < self.progress_every_s or not 0 < fraction <= 1:
             return
         self.last_print = now
         elapsed = now - self.started
         eta = elapsed * (1 - fraction) / fraction
-        print(f"[{self.label}] {100 * fraction:5.1f} %  elapsed {_clock(elapsed)}  "
+        at = f"step {step}  " if step else ""
+        print(f"[{self.label}] {at}{100 * fraction:5.1f} %  elapsed {_clock(elapsed)}  "
               f"ETA {_clock(eta)}", file=sys.stderr, flush=True)
 
 

@@ -213,3 +213,20 @@ def test_cli_bad_input_exits_2_with_a_message(tmp_path, args, message):
     done = run_cli(*args, "--out", str(tmp_path / "x.stl"))
     assert done.returncode == 2 and message in done.stderr
     assert not (tmp_path / "x.stl").exists()
+
+
+@pytest.mark.engine
+def test_yade_reads_the_sweep_stl(tmp_path):
+    """The same STL LIGGGHTS moves in a pass loads as YADE facets, one per triangle."""
+    from dempipe.runner import run_engine
+
+    meta = make_sweep(SweepGeometry(), tmp_path / "sweep.stl", element_size=ELEMENT, depth=0.2)
+    script = tmp_path / "load.py"
+    script.write_text("from yade import ymport\n"
+                      "facets = ymport.stl('sweep.stl')\n"
+                      "print('DEMPIPE facets %d' % len(facets))\n"
+                      "print('DEMPIPE done')\n")
+    record = run_engine("yade", script, outputs={}, inputs={"sweep.stl": tmp_path / "sweep.stl"},
+                        log_path=tmp_path / "load.log", provenance_path=tmp_path / "load.json",
+                        parameters={}, seed=None, time_limit_s=120)
+    assert record["reported"]["facets"] == meta["triangles"]

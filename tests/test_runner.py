@@ -202,9 +202,9 @@ def test_progress_line_shows_percent_and_eta(capsys):
     watcher = _LogWatcher(label="yade triaxial", log_file=log, engine=ENGINES["yade"],
                           progress_every_s=0)
     watcher.started -= 10  # ten seconds in
-    for line in ("Running script\n", "DEMPIPE progress 0.25\n", "DEMPIPE particles 150\n"):
+    for line in ("Running script\n", "DEMPIPE progress 0.25 1200\n", "DEMPIPE particles 150\n"):
         watcher.feed(line)
     err = capsys.readouterr().err
-    assert "[yade triaxial]  25.0 %  elapsed 0:00:10  ETA 0:00:30" in err
+    assert "[yade triaxial] step 1200   25.0 %  elapsed 0:00:10  ETA 0:00:30" in err
     assert watcher.markers == {"progress": 0.25, "particles": 150}
     assert log.getvalue().count("\n") == 3

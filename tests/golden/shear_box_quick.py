@@ -153,7 +153,7 @@ def record():
     tau = 0.5 * (lower_x - upper_x) / area
     rows.append((displacement, tau, lid_force() / area, lid_body.state.pos[2] - lid0,
                  len(bonded_pairs())))
-    print("DEMPIPE progress %.4f" % min(1.0, displacement / max_displacement))
+    print("DEMPIPE progress %.4f %d" % (min(1.0, displacement / max_displacement), O.iter))
     if displacement >= max_displacement:
         O.pause()
 

@@ -135,7 +135,7 @@ def record():
     volumetric = 1 - triax.height * triax.width * triax.depth / volume0
     rows.append((strain, s1, s3, s1 - s3, volumetric, triax.porosity, len(bonded_pairs()),
                  unbalancedForce()))
-    print("DEMPIPE progress %.4f" % min(1.0, strain / MAX_STRAIN))
+    print("DEMPIPE progress %.4f %d" % (min(1.0, strain / MAX_STRAIN), O.iter))
     if strain >= MAX_STRAIN:
         O.pause()
 
