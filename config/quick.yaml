@@ -35,8 +35,7 @@ bin:                              # long enough for a steady stretch of a pass
   height_m: 0.4
   soil_depth_m: 0.32
 
-fill:
-  timestep_s: 4.0e-5
+fill:                             # automatic time step (timestep_safety 0.1 by default)
   insertion_volume_fraction: 0.3
   settle_kinetic_energy_j: 1.0e-4
   max_settle_time_s: 2.0

@@ -108,10 +108,18 @@ properties:
     description: Filling the bin by random insertion and settling under gravity (LIGGGHTS).
     type: object
     additionalProperties: false
-    required: [timestep_s, insertion_volume_fraction, settle_kinetic_energy_j, max_settle_time_s,
+    required: [insertion_volume_fraction, settle_kinetic_energy_j, max_settle_time_s,
                check_interval_s]
     properties:
-      timestep_s: {type: number, minimum: 1.0e-8, maximum: 1.0e-2, description: Fixed time step (paper 4e-5 s).}
+      timestep_s:
+        description: >-
+          A fixed LIGGGHTS time step for the fill and the passes (the paper used 4e-5 s).
+          Without it the step is timestep_safety times the shorter of the Rayleigh time and
+          the linear contact duration of the smallest spheres (dempipe.contact.liggghts_timestep).
+        type: number
+        minimum: 1.0e-8
+        maximum: 1.0e-2
+      timestep_safety: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.1}
       insertion_volume_fraction:
         description: Solid fraction of the loose random cloud inserted before settling.
         type: number

@@ -52,6 +52,28 @@ def liggghts_damping(damping_ratio: float, stiffness: float, mass: float) -> flo
     return 2.0 * damping_ratio * math.sqrt(stiffness / effective_mass)
 
 
+def rayleigh_time(radius: float, density: float, young: float, poisson: float) -> float:
+    """Rayleigh-wave crossing time of a sphere: pi R sqrt(rho/G) / (0.1631 nu + 0.8766)."""
+    shear_modulus = young / (2.0 * (1.0 + poisson))
+    return math.pi * radius * math.sqrt(density / shear_modulus) / (0.1631 * poisson + 0.8766)
+
+
+def linear_contact_time(stiffness: float, mass: float) -> float:
+    """Duration of an undamped linear contact of two spheres of ``mass``: pi sqrt(m_eff / k)."""
+    return math.pi * math.sqrt(mass / 2.0 / stiffness)
+
+
+def liggghts_timestep(particles: dict, contact_cfg: dict, safety: float) -> float:
+    """``safety`` times the shorter of the Rayleigh time and the linear contact duration,
+    both for the smallest spheres (the criteria check/timestep/gran reports against)."""
+    r_min, density = particles["radius_min_m"], particles["density_kg_m3"]
+    r_mean = mean_radius(r_min, particles["radius_max_m"], particles["size_classes"])
+    young = yade_young_modulus(contact_cfg["normal_stiffness_n_m"], r_mean)
+    return safety * min(rayleigh_time(r_min, density, young, 0.3),
+                        linear_contact_time(contact_cfg["normal_stiffness_n_m"],
+                                            sphere_mass(r_min, density)))
+
+
 def yade_bond(strength_pa: float, radius_multiplier: float) -> float:
     """YADE cohesion (Pa) giving the same bond force limit as a PFC3D parallel bond.
 

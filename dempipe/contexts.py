@@ -53,8 +53,8 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_
     column = bin_cfg["soil_depth_m"] * target_fraction / fill["insertion_volume_fraction"]
     r_max = particles["radius_max_m"]
     return {
-        **soil_model_context(particles, contact_cfg, bin_cfg, fill["timestep_s"]),
-        **_settling(fill),
+        **soil_model_context(particles, contact_cfg, bin_cfg, timestep(particles, contact_cfg, fill)),
+        **_settling(particles, contact_cfg, fill),
         # room for a tool pass: a tool up to half the bin long ahead of x = 0, up to 2 m above
         "box_xlo": -(0.5 * bin_cfg["length_m"] + 0.1),
         "box_xhi": bin_cfg["length_m"] + 0.1,
@@ -69,11 +69,19 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_
     }
 
 
-def _settling(fill: dict) -> dict:
+def timestep(particles: dict, contact_cfg: dict, fill: dict) -> float:
+    """The LIGGGHTS time step: the configured one, or the automatic one."""
+    if "timestep_s" in fill:
+        return fill["timestep_s"]
+    return contact.liggghts_timestep(particles, contact_cfg, fill["timestep_safety"])
+
+
+def _settling(particles: dict, contact_cfg: dict, fill: dict) -> dict:
     """Context of ``liggghts/settle.in.j2``: settle in checks until the bed is at rest."""
+    dt = timestep(particles, contact_cfg, fill)
     return {
         "ke_threshold": fill["settle_kinetic_energy_j"],
-        "steps_per_check": max(1, round(fill["check_interval_s"] / fill["timestep_s"])),
+        "steps_per_check": max(1, round(fill["check_interval_s"] / dt)),
         "max_checks": max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"])),
         "particles_file": "particles.txt",
         "restart_file": "settled.restart",
@@ -84,8 +92,8 @@ def densify_context(particles: dict, contact_cfg: dict, bin_cfg: dict, fill: dic
                     solid_density: float) -> dict:
     """Context of ``liggghts/densify.in.j2``: the settled bed with a corrected solid density."""
     return {
-        **soil_model_context(particles, contact_cfg, bin_cfg, fill["timestep_s"]),
-        **_settling(fill),
+        **soil_model_context(particles, contact_cfg, bin_cfg, timestep(particles, contact_cfg, fill)),
+        **_settling(particles, contact_cfg, fill),
         "density": solid_density,
         "restart_in": "fill.restart",
     }
@@ -100,18 +108,19 @@ def pass_context(particles: dict, contact_cfg: dict, bin_cfg: dict, fill: dict, 
                  speed: float, front_start: float, travel: float, output_interval_s: float,
                  vtk_interval_s: float) -> dict:
     """Context of ``liggghts/pass.in.j2``: the tool (already placed) moves ``travel`` metres."""
-    timestep = fill["timestep_s"]
-    steps = max(1, round(travel / speed / timestep))
-    output_every = max(1, round(output_interval_s / timestep))
+    dt = timestep(particles, contact_cfg, fill)
+    steps = max(1, round(travel / speed / dt))
+    # never coarser than asked: 1 kHz asked gives 1 kHz or finer
+    output_every = max(1, int(output_interval_s / dt + 1e-9))
     return {
-        **soil_model_context(particles, contact_cfg, bin_cfg, timestep),
+        **soil_model_context(particles, contact_cfg, bin_cfg, dt),
         "speed": speed,
         "front_start": front_start,
         "steps": steps,
         "output_every": output_every,
         # thermo must be a multiple of check/timestep/gran's interval
         "thermo_every": output_every * max(1, steps // (output_every * 20)),
-        "vtk_every": round(vtk_interval_s / timestep) if vtk_interval_s > 0 else 0,
+        "vtk_every": round(vtk_interval_s / dt) if vtk_interval_s > 0 else 0,
         "restart_file": "settled.restart",
         "tool_file": "tool.stl",
         "force_file": "force.txt",

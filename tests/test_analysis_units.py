@@ -86,3 +86,15 @@ def test_names_are_exact_and_nested():
     assert run_name(rake_deg=15, speed_m_s=3.5) == "rake_deg~15/speed_m_s~3.5"
     with pytest.raises(TypeError):
         format_value(True)
+
+
+def test_automatic_liggghts_timestep_is_a_tenth_of_the_shortest_contact_time():
+    particles = {"radius_min_m": 0.02344, "radius_max_m": 0.03907, "size_classes": 2,
+                 "density_kg_m3": 3080.0}
+    contact_cfg = {"normal_stiffness_n_m": 1e6}
+    mass = 3080.0 * 4 / 3 * math.pi * 0.02344**3
+    contact_time = math.pi * math.sqrt(mass / 2 / 1e6)
+    assert contact.liggghts_timestep(particles, contact_cfg, 0.1) == pytest.approx(0.1 * contact_time)
+    # the Rayleigh time of these soft spheres is the longer of the two
+    young = contact.yade_young_modulus(1e6, 0.031255)
+    assert contact.rayleigh_time(0.02344, 3080.0, young, 0.3) > contact_time

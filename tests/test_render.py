@@ -98,9 +98,10 @@ def test_liggghts_decks_use_only_known_commands(quick, deck):
 def test_pass_deck_moves_the_tool_the_requested_distance(quick):
     deck = pass_deck(quick)
     assert "move/mesh mesh tool linear 3.0 0.0 0.0" in deck
-    # 1.1 m at 3 m/s with 4e-5 s steps
-    assert re.search(r"^run\s+9167$", deck, re.M)
-    assert "fix             force_out all print 25 " in deck  # every 1 ms
+    # 1.1 m at 3 m/s with the automatic 9.06e-5 s step, the force every 11 steps (< 1 ms)
+    assert re.search(r"^timestep\s+9.055\d*e-05$", deck, re.M)
+    assert re.search(r"^run\s+4049$", deck, re.M)
+    assert "fix             force_out all print 11 " in deck
 
 
 def test_yade_scripts_are_python(quick):
