@@ -1,4 +1,4 @@
-"""Pass figures (the paper's Figs. 11 and 12), drawn from the force files on disk."""
+"""Pass figures (the paper's Figs. 9-12), drawn from the force files and snapshots on disk."""
 
 from __future__ import annotations
 
@@ -8,7 +8,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 import numpy as np  # noqa: E402
 
+import meshio  # noqa: E402
+
 from analysis.draft import read_force_series  # noqa: E402
+from analysis.dumps import read_dumps  # noqa: E402
 from dempipe.atomic import write_with  # noqa: E402
 
 
@@ -36,5 +39,71 @@ def plot_draft_series(series_paths: dict[str, str], out, *, title: str, smooth_s
     ax.legend(fontsize=8)
     if note:
         ax.text(0.01, 0.98, note, transform=ax.transAxes, va="top", fontsize=8, color="0.3")
+    write_with(out, lambda tmp: fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png"))
+    plt.close(fig)
+
+
+def mid_snapshot(path, required):
+    """The snapshot nearest the middle of the pass, and its time step."""
+    snapshots = read_dumps(path, required)
+    last = snapshots[-1][0]
+    return min(snapshots, key=lambda s: abs(s[0] - last / 2))
+
+
+def render_pass_snapshot(snapshot_path, tool_stl, out, *, context: dict, bin_cfg: dict,
+                         title: str) -> None:
+    """Fig. 9: the bin and the tool mid-pass, particles coloured by their speed."""
+    import pyvista as pv  # loads VTK: only the 3D pictures need it
+
+    pv.OFF_SCREEN = True
+    step, particles = mid_snapshot(snapshot_path, ("x", "y", "z", "vx", "vy", "vz", "radius"))
+    cloud = pv.PolyData(particles[["x", "y", "z"]].to_numpy())
+    cloud["radius"] = particles.radius.to_numpy()
+    cloud["speed (m/s)"] = np.linalg.norm(particles[["vx", "vy", "vz"]].to_numpy(), axis=1)
+    balls = cloud.glyph(geom=pv.Sphere(radius=1.0, theta_resolution=10, phi_resolution=10),
+                        scale="radius", orient=False)
+    tool = pv.read(str(tool_stl)).translate((context["speed"] * step * context["timestep"], 0, 0))
+    plotter = pv.Plotter(off_screen=True, window_size=(1200, 700))
+    plotter.add_mesh(balls, scalars="speed (m/s)", cmap="viridis", clim=(0, context["speed"]))
+    plotter.add_mesh(tool, color="firebrick")
+    plotter.add_mesh(pv.Box(bounds=(0, bin_cfg["length_m"], 0, bin_cfg["width_m"], 0,
+                                    bin_cfg["height_m"])).outline(), color="black")
+    plotter.add_text(title, font_size=10)
+    plotter.view_vector((0.6, -1.0, 0.7))
+    plotter.reset_camera()
+    write_with(out, lambda tmp: plotter.screenshot(tmp), suffix=".png")
+    plotter.close()
+
+
+def plot_force_network(contacts_path, tool_stl, out, *, context: dict, centre_y: float,
+                       half_width: float, title: str) -> None:
+    """Fig. 10: contact forces mid-pass in the slice |y - centre| < half_width, side view.
+
+    Each contact is a line between the two centres (x-z plane), its width and shade growing
+    with the force; the tool's outline in the slice is drawn in red.
+    """
+    columns = [f"c_contact_forces[{i}]" for i in range(1, 10)]
+    step, contacts = mid_snapshot(contacts_path, columns)
+    p1 = contacts[columns[0:3]].to_numpy()
+    p2 = contacts[columns[3:6]].to_numpy()
+    force = np.linalg.norm(contacts[columns[6:9]].to_numpy(), axis=1)
+    in_slice = np.abs(0.5 * (p1[:, 1] + p2[:, 1]) - centre_y) < half_width
+    p1, p2, force = p1[in_slice], p2[in_slice], force[in_slice]
+    order = np.argsort(force)
+    scale = force.max() if force.size else 1.0
+    fig, ax = plt.subplots(figsize=(11, 4.5))
+    for i in order:
+        share = force[i] / scale
+        ax.plot([p1[i, 0], p2[i, 0]], [p1[i, 2], p2[i, 2]], color=plt.cm.inferno(0.9 - 0.8 * share),
+                lw=0.3 + 3.0 * share)
+    with np.errstate(over="ignore"):
+        tool = meshio.read(tool_stl)
+    shift = context["speed"] * step * context["timestep"]
+    near = np.abs(tool.points[:, 1] - centre_y) < half_width
+    ax.plot(tool.points[near, 0] + shift, tool.points[near, 2], ".", color="red", ms=2,
+            label="tool")
+    ax.set(xlabel="x along the bin (m)", ylabel="z (m)", aspect="equal",
+           title=f"{title}; strongest contact {scale:.0f} N")
+    ax.legend(fontsize=8, loc="upper left")
     write_with(out, lambda tmp: fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png"))
     plt.close(fig)

@@ -12,44 +12,25 @@ sphere counts with its volume between the two planes, so nothing depends on binn
 
 from __future__ import annotations
 
-import io
 import math
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from analysis.dumps import DumpError, parse_dumps, read_dumps
 from dempipe.atomic import write_csv, write_json
 
 DUMP_COLUMNS = ("id", "type", "x", "y", "z", "radius", "mass")
 
 
-class DumpError(ValueError):
-    """A particle dump that cannot be read."""
-
-
 def read_dump(path: str | Path) -> pd.DataFrame:
-    with open(path, encoding="utf-8") as fh:
-        return parse_dump(fh.read(), source=str(path))
+    """The last snapshot of a particle dump."""
+    return read_dumps(path, DUMP_COLUMNS)[-1][1][list(DUMP_COLUMNS)]
 
 
 def parse_dump(text: str, *, source: str = "dump") -> pd.DataFrame:
-    """Parse one snapshot of a LIGGGHTS ``dump custom`` text file."""
-    lines = text.splitlines()
-    try:
-        header = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-        count = int(lines[lines.index("ITEM: NUMBER OF ATOMS") + 1])
-    except (StopIteration, ValueError, IndexError):
-        raise DumpError(f"{source}: not a LIGGGHTS custom dump (no ATOMS section)") from None
-    columns = lines[header].split()[2:]
-    missing = [c for c in DUMP_COLUMNS if c not in columns]
-    if missing:
-        raise DumpError(f"{source}: columns {missing} missing from the dump")
-    body = "\n".join(lines[header + 1: header + 1 + count])
-    frame = pd.read_csv(io.StringIO(body), sep=r"\s+", names=columns, header=None)
-    if len(frame) != count:
-        raise DumpError(f"{source}: header says {count} particles, found {len(frame)}")
-    return frame[list(DUMP_COLUMNS)]
+    return parse_dumps(text, DUMP_COLUMNS, source=source)[-1][1][list(DUMP_COLUMNS)]
 
 
 def bed_height(x, y, top, length: float, width: float, cell: float) -> float:

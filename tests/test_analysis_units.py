@@ -11,6 +11,7 @@ import math
 import numpy as np
 import pytest
 
+from analysis.dumps import parse_dumps
 from analysis.packing import DumpError, bed_height, packing_summary, parse_dump, slab_volume
 from dempipe import contact
 from dempipe.naming import format_value, run_name
@@ -51,10 +52,12 @@ def test_bed_height_averages_column_tops():
 
 
 @pytest.mark.parametrize("text, message", [
-    ("hello\n", "no ATOMS section"),
-    ("ITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z\n1 0 0 0\n", "missing from the dump"),
-    ("ITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id type x y z radius mass\n1 1 0 0 0 1 1\n",
-     "header says 2 particles, found 1"),
+    ("hello\n", "no ITEM: TIMESTEP"),
+    ("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z\n1 0 0 0\n",
+     "missing from the dump"),
+    ("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id type x y z radius mass\n"
+     "1 1 0 0 0 1 1\n", "header says 2 rows at step 0, found 1"),
+    ("ITEM: TIMESTEP\nten\n", "malformed"),
 ])
 def test_bad_dumps(text, message):
     with pytest.raises(DumpError, match=message):
@@ -98,3 +101,14 @@ def test_automatic_liggghts_timestep_is_a_tenth_of_the_shortest_contact_time():
     # the Rayleigh time of these soft spheres is the longer of the two
     young = contact.yade_young_modulus(1e6, 0.031255)
     assert contact.rayleigh_time(0.02344, 3080.0, young, 0.3) > contact_time
+
+
+def test_local_dump_with_several_snapshots():
+    """Synthetic `dump local` text: two contact snapshots."""
+    text = ("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+            "ITEM: ENTRIES c_f[1] c_f[2]\n1.5 2.5\n"
+            "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ENTRIES\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+            "ITEM: ENTRIES c_f[1] c_f[2]\n1 2\n3 4\n")
+    snapshots = parse_dumps(text, ("c_f[1]",))
+    assert [step for step, _ in snapshots] == [0, 100]
+    assert snapshots[1][1]["c_f[2]"].tolist() == [2, 4]

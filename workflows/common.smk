@@ -41,6 +41,8 @@ FIGURES = {
         "fig06_stress_strain",
         "fig07_specimen_bonds",
         "fig08_mohr_circles",
+        "fig09_pass_3d",
+        "fig10_force_network",
         "fig11_draft_validation",
         "fig12_draft_speeds",
     )
@@ -82,6 +84,11 @@ wildcard_constraints:
     rake="|".join(re.escape(name) for name in RAKES),
     condition="|".join(re.escape(name) for name in CONDITIONS),
     bed="fill|corrected",
+
+
+def condition_label(name):
+    c = CONDITIONS[name]
+    return f"rake {c['rake_deg']:g} deg, {c['speed_m_s']:g} m/s, {c['depth_m']:g} m deep"
 
 
 def tool_mesh(rake):

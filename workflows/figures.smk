@@ -1,5 +1,6 @@
 # Calibration figures (paper Figs. 5-8) and pass figures (Figs. 11, 12), drawn from files on disk.
-from analysis.figures import plot_draft_series
+from analysis.figures import plot_draft_series, plot_force_network, render_pass_snapshot
+from dempipe.atomic import read_json
 from calibration.figures import plot_mohr, plot_shear_box, plot_stress_strain, render_specimen
 
 
@@ -82,8 +83,7 @@ rule figure_draft_validation:
             category="Passes",
         ),
     params:
-        title=f"Draft at {CONDITIONS[VALIDATION]['depth_m']:g} m, "
-        f"{CONDITIONS[VALIDATION]['speed_m_s']:g} m/s, rake {CONDITIONS[VALIDATION]['rake_deg']:g} deg",
+        title=f"Draft, {condition_label(VALIDATION)}",
     log:
         f"{OUT}/logs/figure_draft_validation.log",
     run:
@@ -108,3 +108,54 @@ rule figure_draft_speeds:
         f"{OUT}/logs/figure_draft_speeds.log",
     run:
         plot_draft_series(dict(zip(params.labels, input)), output[0], title=params.title)
+
+
+rule figure_pass_snapshot:
+    input:
+        snapshot=f"{OUT}/passes/{VALIDATION}/snapshot.txt",
+        tool=f"{OUT}/passes/{VALIDATION}/tool.stl",
+        context=f"{OUT}/passes/{VALIDATION}/pass.in.context.json",
+    output:
+        report(
+            FIGURES["fig09_pass_3d"],
+            caption="report/fig09_pass_3d.rst",
+            category="Passes",
+        ),
+    params:
+        bin=CFG["bin"],
+        title=f"Mid-pass, {condition_label(VALIDATION)}",
+    log:
+        f"{OUT}/logs/figure_pass_snapshot.log",
+    run:
+        render_pass_snapshot(
+            input.snapshot, input.tool, output[0], context=read_json(input.context), bin_cfg=params.bin, title=params.title
+        )
+
+
+rule figure_force_network:
+    input:
+        contacts=f"{OUT}/passes/{VALIDATION}/contacts.txt",
+        tool=f"{OUT}/passes/{VALIDATION}/tool.stl",
+        context=f"{OUT}/passes/{VALIDATION}/pass.in.context.json",
+    output:
+        report(
+            FIGURES["fig10_force_network"],
+            caption="report/fig10_force_network.rst",
+            category="Passes",
+        ),
+    params:
+        centre_y=CFG["bin"]["width_m"] / 2,
+        half_width=CFG["particles"]["radius_max_m"] * 2,
+        title=f"Contact forces mid-pass near the centre plane, {condition_label(VALIDATION)}",
+    log:
+        f"{OUT}/logs/figure_force_network.log",
+    run:
+        plot_force_network(
+            input.contacts,
+            input.tool,
+            output[0],
+            context=read_json(input.context),
+            centre_y=params.centre_y,
+            half_width=params.half_width,
+            title=params.title,
+        )

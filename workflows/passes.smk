@@ -63,6 +63,9 @@ rule run_pass:
         tool=rules.place_tool.output.stl,
     output:
         force=f"{OUT}/passes/{{condition}}/force.txt",
+        # snapshots are large and only the pictures read them: kept until those are drawn
+        snapshot=temp(f"{OUT}/passes/{{condition}}/snapshot.txt"),
+        contacts=temp(f"{OUT}/passes/{{condition}}/contacts.txt"),
         provenance=f"{OUT}/passes/{{condition}}/provenance.json",
     params:
         seed=CFG["seed"],
@@ -79,7 +82,11 @@ rule run_pass:
         run_input(
             "liggghts",
             input.deck,
-            outputs={"force_file": output.force},
+            outputs={
+                "force_file": output.force,
+                "snapshot_file": output.snapshot,
+                "contacts_file": output.contacts,
+            },
             inputs={"restart_file": input.restart, "tool_file": input.tool},
             log_path=log[0],
             provenance_path=output.provenance,
