@@ -1,4 +1,5 @@
-"""`make bench`: the toolkit's cost against hand-written engine inputs, as ratios in one run.
+"""`make bench`: the toolkit's cost against hand-written engine inputs, as ratios in one run,
+and a paper-scale pass's wall time, memory and MPI agreement.
 
 The machine is shared and noisy, so each benchmark alternates the two variants (A B A B ...)
 and reports the median of the per-pair ratios; absolute rates are given for orientation only.
@@ -17,12 +18,17 @@ import sys
 import time
 from pathlib import Path
 
-from dempipe.atomic import write_json, write_text
-from dempipe.config import load_config
-from dempipe.contexts import initial_micro, triaxial_context, yade_material
+from analysis.draft import read_force_series, summarise_draft
+from analysis.packing import tabulate_bed
+from dempipe.atomic import read_json, write_json, write_text
+from dempipe.config import load_config, study_conditions
+from dempipe.contexts import fill_context, initial_micro, triaxial_context, yade_material
 from dempipe.render import render
 from dempipe.runner import engine_environment
-from dempipe.stage import render_input, run_input
+from dempipe.soil_bin import place_for_pass, render_densify, render_pass
+from dempipe.stage import read_context, render_input, run_input
+from meshes.sweep import SweepGeometry
+from meshes.tool import make_sweep, metadata_path
 
 ROOT = Path(__file__).resolve().parent.parent
 HANDWRITTEN = re.compile(r"HANDWRITTEN particles (\d+) steps (\d+) consolidation (\d+)")
@@ -85,6 +91,103 @@ def triaxial_overhead(config_path: Path, out: Path, repeats: int, max_strain: fl
             "median_cost_ratio": ratio, "target_cost_ratio": 1.03, "met": ratio <= 1.03}
 
 
+def _bed(config: dict, out: Path) -> Path:
+    """A settled, density-corrected bed of ``config``; returns its restart file."""
+    fill = fill_context(config["seed"], config["particles"], config["contact"], config["soil"],
+                        config["bin"], config["fill"])
+    render_input("liggghts/fill.in.j2", fill, out / "fill.in")
+    run_input("liggghts", out / "fill.in",
+              outputs={"particles_file": out / "fill_particles.txt", "restart_file": out / "fill.restart"},
+              log_path=out / "fill.log", provenance_path=out / "fill.provenance.json",
+              seed=config["seed"], time_limit_s=3600)
+    bed = dict(length=config["bin"]["length_m"], width=config["bin"]["width_m"],
+               target_bulk_density=config["soil"]["bulk_density_kg_m3"],
+               slice_height=config["particles"]["radius_min_m"])
+    tabulate_bed(out / "fill_particles.txt", out / "fill_packing.json", out / "fill_profile.csv", **bed)
+    render_densify(out / "fill_packing.json", out / "densify.in", particles=config["particles"],
+                   contact=config["contact"], bin_cfg=config["bin"], fill=config["fill"],
+                   target_bulk_density=config["soil"]["bulk_density_kg_m3"])
+    run_input("liggghts", out / "densify.in",
+              outputs={"particles_file": out / "particles.txt", "restart_file": out / "settled.restart"},
+              inputs={"restart_in": out / "fill.restart"}, log_path=out / "densify.log",
+              provenance_path=out / "densify.provenance.json", seed=config["seed"], time_limit_s=3600)
+    tabulate_bed(out / "particles.txt", out / "packing.json", out / "profile.csv", **bed)
+    return out / "settled.restart"
+
+
+def pass_overhead(config_path: Path, out: Path, repeats: int) -> dict:
+    """A paper-scale validation pass with the automatic time step: wall time through the
+    toolkit against the same rendered deck run by hand, peak memory, and 2 MPI ranks."""
+    config = load_config(config_path)
+    config["fill"].pop("timestep_s", None)  # the automatic time step
+    condition = config["study"].get("validation", study_conditions(config["study"])[0])
+    restart = _bed(config, out)
+    geometry = SweepGeometry(**{**config["tool"]["geometry"], "rake_deg": condition["rake_deg"]})
+    make_sweep(geometry, out / "sweep.stl", element_size=config["particles"]["radius_min_m"],
+               depth=condition["depth_m"])
+    place_for_pass(out / "sweep.stl", out / "packing.json", out / "tool.stl", bin_cfg=config["bin"],
+                   depth=condition["depth_m"], gap=config["particles"]["radius_max_m"])
+    render_pass(out / "tool.stl", out / "pass.in", particles=config["particles"],
+                contact=config["contact"], bin_cfg=config["bin"], fill=config["fill"],
+                passes=config["passes"], speed=condition["speed_m_s"],
+                end_clearance=2 * config["particles"]["radius_max_m"])
+    context = read_context(out / "pass.in")
+    hand = out / "by_hand"
+    hand.mkdir(exist_ok=True)
+    for name, source in ((context["restart_file"], restart), (context["tool_file"], out / "tool.stl"),
+                         ("pass.in", out / "pass.in")):
+        (hand / name).unlink(missing_ok=True)
+        (hand / name).symlink_to(source.resolve())
+
+    def toolkit(i, ranks=1):
+        return run_input("liggghts", out / "pass.in",
+                         outputs={"force_file": out / f"force{i}_np{ranks}.txt"},
+                         inputs={"restart_file": restart, "tool_file": out / "tool.stl"},
+                         log_path=out / f"pass{i}_np{ranks}.log",
+                         provenance_path=out / f"pass{i}_np{ranks}.provenance.json",
+                         seed=config["seed"], time_limit_s=3600, ranks=ranks)
+
+    pairs = []
+    for i in range(repeats):
+        record = toolkit(i)
+        start = time.monotonic()
+        with open(hand / f"run{i}.log", "w", encoding="utf-8") as log:
+            done = subprocess.run(["liggghts", "-in", "pass.in", "-log", "none", "-echo", "screen"],
+                                  cwd=hand, stdout=log, stderr=subprocess.STDOUT,
+                                  env=engine_environment(), check=False, timeout=3600)
+        by_hand = time.monotonic() - start
+        if done.returncode != 0:
+            raise RuntimeError(f"the pass run by hand failed, see {hand / f'run{i}.log'}")
+        pairs.append({"toolkit_wall_s": record["wall_time_s"], "by_hand_wall_s": by_hand,
+                      "wall_ratio": record["wall_time_s"] / by_hand,
+                      "peak_memory_mb": record["peak_memory_mb"]})
+        print(f"pass pair {i}: toolkit {record['wall_time_s']:.1f} s, by hand {by_hand:.1f} s",
+              file=sys.stderr)
+    tool_length = read_json(metadata_path(out / "tool.stl"))["length_m"]
+    drafts = {}
+    for ranks in (1, 2):
+        if ranks == 2:
+            toolkit(0, ranks=2)
+        drafts[ranks] = summarise_draft(read_force_series(out / f"force0_np{ranks}.txt"),
+                                        tool_length=tool_length, depth=condition["depth_m"],
+                                        bin_length=config["bin"]["length_m"])
+    difference = abs(drafts[2]["draft_mean_n"] - drafts[1]["draft_mean_n"])
+    combined_ci = math.hypot(drafts[1]["draft_ci95_n"], drafts[2]["draft_ci95_n"])
+    ratio = statistics.median(p["wall_ratio"] for p in pairs)
+    wall = statistics.median(p["toolkit_wall_s"] for p in pairs)
+    memory = max(p["peak_memory_mb"] for p in pairs)
+    return {
+        "condition": condition, "particles": record["particles"], "steps": record["steps"],
+        "timestep_s": context["timestep"], "pairs": pairs,
+        "median_toolkit_wall_s": wall, "target_wall_s": 60.0, "wall_met": wall <= 60.0,
+        "median_wall_ratio": ratio, "target_wall_ratio": 1.03, "ratio_met": ratio <= 1.03,
+        "peak_memory_mb": memory, "target_memory_mb": 500.0, "memory_met": memory < 500.0,
+        "draft_one_rank": drafts[1], "draft_two_ranks": drafts[2],
+        "mpi_difference_n": difference, "mpi_combined_ci95_n": combined_ci,
+        "mpi_met": difference <= combined_ci,
+    }
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m bench", description=__doc__)
     parser.add_argument("--config", default=str(ROOT / "config" / "paper.yaml"))
@@ -92,23 +195,41 @@ def main(argv=None) -> int:
     parser.add_argument("--triaxial-strain", type=float, default=0.05,
                         help="axial strain of the benchmark runs (shorter than a real test)")
     parser.add_argument("--out", default=str(ROOT / "results" / "bench"))
+    parser.add_argument("--only", choices=("triaxial", "pass"), help="run one benchmark")
     args = parser.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     results = {
         "machine": {"host": platform.node(), "python": platform.python_version()},
         "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-        "triaxial_overhead": triaxial_overhead(Path(args.config), out / "triaxial", args.repeats,
-                                               args.triaxial_strain),
     }
+    rows = []
+    if args.only in (None, "triaxial"):
+        (out / "triaxial").mkdir(exist_ok=True)
+        tri = results["triaxial_overhead"] = triaxial_overhead(
+            Path(args.config), out / "triaxial", args.repeats, args.triaxial_strain)
+        rows.append((f"YADE triaxial, {tri['particles']} spheres: hand-written / toolkit "
+                     f"particle-steps/s (median of {len(tri['pairs'])} pairs)",
+                     f"{tri['median_cost_ratio']:.3f}", "<= 1.03", tri["met"]))
+    if args.only in (None, "pass"):
+        (out / "pass").mkdir(exist_ok=True)
+        pas = results["pass"] = pass_overhead(Path(args.config), out / "pass", args.repeats)
+        rows += [
+            (f"LIGGGHTS pass, {pas['particles']} spheres, {pas['steps']} steps of "
+             f"{pas['timestep_s']:.3g} s (automatic), one core: toolkit wall time (s)",
+             f"{pas['median_toolkit_wall_s']:.1f}", "<= 60", pas["wall_met"]),
+            ("pass: toolkit / same deck by hand, wall time (median)",
+             f"{pas['median_wall_ratio']:.3f}", "<= 1.03", pas["ratio_met"]),
+            ("pass: peak memory (MB)", f"{pas['peak_memory_mb']:.0f}", "< 500", pas["memory_met"]),
+            ("pass: |draft(2 ranks) - draft(1 rank)| vs combined 95 % CI (N)",
+             f"{pas['mpi_difference_n']:.0f} vs {pas['mpi_combined_ci95_n']:.0f}", "within",
+             pas["mpi_met"]),
+        ]
     write_json(out / "bench.json", results)
-    tri = results["triaxial_overhead"]
-    write_text(out / "bench.md", "\n".join([
-        "# Benchmarks", "",
-        "| benchmark | measured | target | met |", "|---|---|---|---|",
-        f"| YADE triaxial, {tri['particles']} spheres: hand-written / toolkit particle-steps/s "
-        f"(median of {len(tri['pairs'])} pairs) | {tri['median_cost_ratio']:.3f} | <= 1.03 | "
-        f"{'yes' if tri['met'] else 'no'} |", ""]))
+    write_text(out / "bench.md", "\n".join(
+        ["# Benchmarks", "", "| benchmark | measured | target | met |", "|---|---|---|---|"]
+        + [f"| {name} | {value} | {target} | {'yes' if met else 'no'} |"
+           for name, value, target, met in rows] + [""]))
     print((out / "bench.md").read_text())
     return 0
 

@@ -210,10 +210,11 @@ def run_engine(
         with open(log_path, "w", encoding="utf-8") as log_file:
             watcher = _LogWatcher(label=f"{engine} {input_path.stem}", log_file=log_file,
                                   engine=spec)
-            returncode, wall = _execute(cmd, stage, watcher, time_limit_s)
+            returncode, wall, peak_mb = _execute(cmd, stage, watcher, time_limit_s)
         _judge(spec, returncode, watcher, stage, outputs, log_path, time_limit_s)
         record = _provenance(spec, cmd, input_path, inputs or {}, seed, parameters, watcher,
                              wall, started_utc, threads, ranks, stage, outputs, log_path)
+        record["peak_memory_mb"] = round(peak_mb, 1)
         for name, dest in outputs.items():
             dest.parent.mkdir(parents=True, exist_ok=True)
             os.replace(stage / name, dest)
@@ -223,8 +224,35 @@ def run_engine(
         shutil.rmtree(stage, ignore_errors=True)
 
 
-def _execute(cmd, cwd, watcher, time_limit_s) -> tuple[int | None, float]:
-    """Run ``cmd`` streaming its output to ``watcher``; None as return code means time limit."""
+def _process_tree(pid: int) -> list[int]:
+    """``pid`` and its descendants (mpirun's ranks), from /proc."""
+    tree, queue = [], [pid]
+    while queue:
+        current = queue.pop()
+        tree.append(current)
+        try:
+            with open(f"/proc/{current}/task/{current}/children", encoding="ascii") as fh:
+                queue += [int(child) for child in fh.read().split()]
+        except OSError:
+            continue
+    return tree
+
+
+def _peak_rss_mb(pid: int) -> float:
+    """Sum of the peak resident sets (VmHWM) of a process tree, in MB."""
+    total_kb = 0
+    for member in _process_tree(pid):
+        try:
+            with open(f"/proc/{member}/status", encoding="ascii") as fh:
+                total_kb += next((int(line.split()[1]) for line in fh if line.startswith("VmHWM:")), 0)
+        except OSError:
+            continue
+    return total_kb / 1024.0
+
+
+def _execute(cmd, cwd, watcher, time_limit_s) -> tuple[int | None, float, float]:
+    """Run ``cmd`` streaming its output to ``watcher``: (return code or None at the time
+    limit, wall time, peak memory in MB sampled every 0.2 s)."""
     start = time.monotonic()
     proc = subprocess.Popen(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True, errors="replace", bufsize=1,
@@ -232,6 +260,15 @@ def _execute(cmd, cwd, watcher, time_limit_s) -> tuple[int | None, float]:
     reader = threading.Thread(target=lambda: [watcher.feed(line) for line in proc.stdout],
                               daemon=True)
     reader.start()
+    peak = [0.0]
+
+    def sample():
+        while proc.poll() is None:
+            peak[0] = max(peak[0], _peak_rss_mb(proc.pid))
+            time.sleep(0.2)
+
+    sampler = threading.Thread(target=sample, daemon=True)
+    sampler.start()
     try:
         returncode = proc.wait(timeout=time_limit_s)
     except subprocess.TimeoutExpired:
@@ -241,7 +278,8 @@ def _execute(cmd, cwd, watcher, time_limit_s) -> tuple[int | None, float]:
         _kill(proc)
         raise
     reader.join(timeout=10)
-    return returncode, time.monotonic() - start
+    sampler.join(timeout=1)
+    return returncode, time.monotonic() - start, peak[0]
 
 
 def _kill(proc: subprocess.Popen) -> None:

@@ -68,6 +68,8 @@ def test_successful_run_moves_outputs_and_records_provenance(tmp_path):
     assert record["particles"] == 3 and record["steps"] == 1000
     assert record["particle_steps_per_s"] == pytest.approx(3000 / record["wall_time_s"], rel=0.01)
     assert record["seed"] == 7 and record["parameters"] == {"answer": 42}
+    # YADE's Python and libraries alone take some tens of MB
+    assert 20 < record["peak_memory_mb"] < 2000
     assert len(record["input_sha256"]) == 64 and "out.csv" in record["outputs_sha256"]
     assert "DEMPIPE done" in (tmp_path / "results" / "run.log").read_text()
 
