@@ -92,7 +92,8 @@ def test_pass_deck_matches_golden(quick):
 def test_liggghts_decks_use_only_known_commands(quick, deck):
     for line in deck(quick).splitlines():
         if line.strip() and not line.startswith("#"):
-            assert line.split()[0] in LIGGGHTS_COMMANDS | {"read_restart", "set", "compute"}, line
+            assert line.split()[0] in LIGGGHTS_COMMANDS | {"read_restart", "set", "compute",
+                                                           "reset_timestep"}, line
 
 
 def test_pass_deck_moves_the_tool_the_requested_distance(quick):
