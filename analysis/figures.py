@@ -12,7 +12,7 @@ import meshio  # noqa: E402
 
 from analysis.draft import read_force_series  # noqa: E402
 from analysis.dumps import read_dumps  # noqa: E402
-from dempipe.atomic import write_with  # noqa: E402
+from dempipe.atomic import write_figure, write_screenshot  # noqa: E402
 
 
 def _smooth(values: np.ndarray, window: int) -> np.ndarray:
@@ -39,8 +39,7 @@ def plot_draft_series(series_paths: dict[str, str], out, *, title: str, smooth_s
     ax.legend(fontsize=8)
     if note:
         ax.text(0.01, 0.98, note, transform=ax.transAxes, va="top", fontsize=8, color="0.3")
-    write_with(out, lambda tmp: fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png"))
-    plt.close(fig)
+    write_figure(fig, out)
 
 
 def mid_snapshot(path, required):
@@ -71,8 +70,7 @@ def render_pass_snapshot(snapshot_path, tool_stl, out, *, context: dict, bin_cfg
     plotter.add_text(title, font_size=10)
     plotter.view_vector((0.6, -1.0, 0.7))
     plotter.reset_camera()
-    write_with(out, lambda tmp: plotter.screenshot(tmp), suffix=".png")
-    plotter.close()
+    write_screenshot(plotter, out)
 
 
 def plot_force_network(contacts_path, tool_stl, out, *, context: dict, centre_y: float,
@@ -105,5 +103,4 @@ def plot_force_network(contacts_path, tool_stl, out, *, context: dict, centre_y:
     ax.set(xlabel="x along the bin (m)", ylabel="z (m)", aspect="equal",
            title=f"{title}; strongest contact {scale:.0f} N")
     ax.legend(fontsize=8, loc="upper left")
-    write_with(out, lambda tmp: fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png"))
-    plt.close(fig)
+    write_figure(fig, out)

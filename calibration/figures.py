@@ -15,13 +15,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from calibration.mohr import mohr_circle  # noqa: E402
-from dempipe.atomic import read_json, write_with  # noqa: E402
-
-
-def _save(fig, out) -> None:
-    """Save atomically: a figure is either complete or absent."""
-    write_with(out, lambda tmp: fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png"))
-    plt.close(fig)
+from dempipe.atomic import read_json, write_figure, write_screenshot  # noqa: E402
 
 
 def _kpa(values):
@@ -51,7 +45,7 @@ def plot_stress_strain(triaxial_curves: dict[float, str], shear_curves: dict[flo
     right.set(xlabel="shear displacement (mm)", ylabel="shear stress $\\tau$ (kPa)",
               title="Direct shear box")
     right.legend(fontsize=7)
-    _save(fig, out)
+    write_figure(fig, out)
 
 
 def plot_mohr(strength_path, fit_path, shear_fit_path, out) -> None:
@@ -73,7 +67,7 @@ def plot_mohr(strength_path, fit_path, shear_fit_path, out) -> None:
                   f"{fit['target_cohesion_pa']:.0f} Pa, $\\varphi$ = {fit['target_friction_angle_deg']:g}°)"),
            xlim=(0, _kpa(top)), ylim=(0, None), aspect="equal")
     ax.legend(fontsize=8, loc="upper left")
-    _save(fig, out)
+    write_figure(fig, out)
 
 
 def plot_shear_box(shear_curves: dict[float, str], table_path, fit_path, out) -> None:
@@ -92,7 +86,7 @@ def plot_shear_box(shear_curves: dict[float, str], table_path, fit_path, out) ->
     right.set(xlabel="normal stress (kPa)", ylabel="peak $\\tau$ (kPa)", title="Coulomb line",
               xlim=(0, None), ylim=(0, None))
     right.legend(fontsize=8)
-    _save(fig, out)
+    write_figure(fig, out)
 
 
 def render_specimen(spheres_path, bonds_path, out) -> None:
@@ -121,5 +115,4 @@ def render_specimen(spheres_path, bonds_path, out) -> None:
     plotter.add_legend(bcolor="white", size=(0.38, 0.12), loc="lower right")
     plotter.add_text("Triaxial specimen after loading (axis y)", font_size=10)
     plotter.camera_position = "iso"
-    write_with(out, lambda tmp: plotter.screenshot(tmp), suffix=".png")
-    plotter.close()
+    write_screenshot(plotter, out)

@@ -60,6 +60,20 @@ def write_with(path: str | Path, write, suffix: str = "") -> None:
         raise
 
 
+def write_figure(fig, path: str | Path) -> None:
+    """A matplotlib figure as PNG, atomically; the figure is closed afterwards."""
+    import matplotlib.pyplot as plt
+
+    write_with(path, lambda tmp: fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png"))
+    plt.close(fig)
+
+
+def write_screenshot(plotter, path: str | Path) -> None:
+    """A pyvista plotter's picture as PNG, atomically; the plotter is closed afterwards."""
+    write_with(path, lambda tmp: plotter.screenshot(tmp), suffix=".png")
+    plotter.close()
+
+
 def read_table(path: str | Path, columns, kind: str):
     """Read a CSV table the workflow wrote, checking it has rows and the expected columns."""
     import pandas as pd

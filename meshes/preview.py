@@ -5,7 +5,7 @@ from __future__ import annotations
 import meshio
 import numpy as np
 
-from dempipe.atomic import write_with
+from dempipe.atomic import write_screenshot
 from meshes.surface import place
 
 
@@ -27,11 +27,6 @@ def _read(stl_path):
     return mesh.points, mesh.cells_dict["triangle"]
 
 
-def _screenshot(plotter, out) -> None:
-    write_with(out, lambda tmp: plotter.screenshot(tmp), suffix=".png")
-    plotter.close()
-
-
 def preview_tool(stl_path, out, *, title: str) -> None:
     """The paper's Fig. 2: the triangle mesh that defines the sweep surface, with its normals."""
     pv = _pyvista()
@@ -47,7 +42,7 @@ def preview_tool(stl_path, out, *, title: str) -> None:
     plotter.add_axes()
     plotter.view_vector((1.0, -1.2, 0.8))
     plotter.reset_camera()
-    _screenshot(plotter, out)
+    write_screenshot(plotter, out)
 
 
 def preview_in_bin(stl_path, out, *, bin_cfg: dict, depth: float, title: str) -> None:
@@ -68,4 +63,4 @@ def preview_in_bin(stl_path, out, *, bin_cfg: dict, depth: float, title: str) ->
     plotter.add_text(title, font_size=10)
     plotter.add_axes()
     plotter.camera_position = "iso"
-    _screenshot(plotter, out)
+    write_screenshot(plotter, out)
