@@ -52,9 +52,10 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, soil: dict, bin_
     target_fraction = min(soil["bulk_density_kg_m3"] / particles["density_kg_m3"], 0.64)
     column = bin_cfg["soil_depth_m"] * target_fraction / fill["insertion_volume_fraction"]
     r_max = particles["radius_max_m"]
+    dt = timestep(particles, contact_cfg, fill)
     return {
-        **soil_model_context(particles, contact_cfg, bin_cfg, timestep(particles, contact_cfg, fill)),
-        **_settling(particles, contact_cfg, fill),
+        **soil_model_context(particles, contact_cfg, bin_cfg, dt),
+        **_settling(fill, dt),
         # room for a tool pass: a tool up to half the bin long ahead of x = 0, up to 2 m above
         "box_xlo": -(0.5 * bin_cfg["length_m"] + 0.1),
         "box_xhi": bin_cfg["length_m"] + 0.1,
@@ -76,9 +77,8 @@ def timestep(particles: dict, contact_cfg: dict, fill: dict) -> float:
     return contact.liggghts_timestep(particles, contact_cfg, fill["timestep_safety"])
 
 
-def _settling(particles: dict, contact_cfg: dict, fill: dict) -> dict:
+def _settling(fill: dict, dt: float) -> dict:
     """Context of ``liggghts/settle.in.j2``: settle in checks until the bed is at rest."""
-    dt = timestep(particles, contact_cfg, fill)
     return {
         "ke_threshold": fill["settle_kinetic_energy_j"],
         "steps_per_check": max(1, round(fill["check_interval_s"] / dt)),
@@ -91,9 +91,10 @@ def _settling(particles: dict, contact_cfg: dict, fill: dict) -> dict:
 def densify_context(particles: dict, contact_cfg: dict, bin_cfg: dict, fill: dict, *,
                     solid_density: float) -> dict:
     """Context of ``liggghts/densify.in.j2``: the settled bed with a corrected solid density."""
+    dt = timestep(particles, contact_cfg, fill)
     return {
-        **soil_model_context(particles, contact_cfg, bin_cfg, timestep(particles, contact_cfg, fill)),
-        **_settling(particles, contact_cfg, fill),
+        **soil_model_context(particles, contact_cfg, bin_cfg, dt),
+        **_settling(fill, dt),
         "density": solid_density,
         "restart_in": "fill.restart",
     }

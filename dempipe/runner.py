@@ -213,8 +213,7 @@ def run_engine(
             returncode, wall, peak_mb = _execute(cmd, stage, watcher, time_limit_s)
         _judge(spec, returncode, watcher, stage, outputs, log_path, time_limit_s)
         record = _provenance(spec, cmd, input_path, inputs or {}, seed, parameters, watcher,
-                             wall, started_utc, threads, ranks, stage, outputs, log_path)
-        record["peak_memory_mb"] = round(peak_mb, 1)
+                             wall, peak_mb, started_utc, threads, ranks, stage, outputs, log_path)
         for name, dest in outputs.items():
             dest.parent.mkdir(parents=True, exist_ok=True)
             os.replace(stage / name, dest)
@@ -320,8 +319,8 @@ def _judge(spec, returncode, watcher, stage, outputs, log_path, time_limit_s) ->
                 fail(f"NaN or infinity in output {name}")
 
 
-def _provenance(spec, cmd, input_path, inputs, seed, parameters, watcher, wall, started_utc,
-                threads, ranks, stage, outputs, log_path) -> dict:
+def _provenance(spec, cmd, input_path, inputs, seed, parameters, watcher, wall, peak_mb,
+                started_utc, threads, ranks, stage, outputs, log_path) -> dict:
     particles = watcher.markers.get("particles")
     steps = watcher.markers.get("steps")
     rate = particles * steps / wall if particles and steps and wall > 0 else None
@@ -341,6 +340,7 @@ def _provenance(spec, cmd, input_path, inputs, seed, parameters, watcher, wall, 
         "steps": steps,
         "wall_time_s": round(wall, 3),
         "particle_steps_per_s": round(rate, 1) if rate and math.isfinite(rate) else None,
+        "peak_memory_mb": round(peak_mb, 1),
         "threads": threads,
         "ranks": ranks,
         "reported": reported,
