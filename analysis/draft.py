@@ -29,16 +29,11 @@ import numpy as np
 import pandas as pd
 
 from dempipe.atomic import read_json, read_print_table, write_csv
+from dempipe.stats import t_975
 from dempipe.sweep import GRID
 
 FORCE_COLUMNS = ("time_s", "tool_front_x_m", "fx_n", "fy_n", "fz_n")
 BATCHES = 10
-# Student's t, 97.5 % quantile, by degrees of freedom
-T_975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
-         9: 2.262, 10: 2.228, 11: 2.201, 12: 2.179, 13: 2.160, 14: 2.145, 15: 2.131, 16: 2.120,
-         17: 2.110, 18: 2.101, 19: 2.093}
-
-
 class DraftError(ValueError):
     """A force series from which no steady draft can be read."""
 
@@ -73,7 +68,7 @@ def batch_means_ci95(values: np.ndarray) -> tuple[float, float]:
                          "are needed (record the force more often)")
     batches = np.array_split(values, BATCHES)
     means = np.array([b.mean() for b in batches])
-    return float(values.mean()), T_975[BATCHES - 1] * float(means.std(ddof=1)) / math.sqrt(BATCHES)
+    return float(values.mean()), t_975(BATCHES - 1) * float(means.std(ddof=1)) / math.sqrt(BATCHES)
 
 
 def summarise_draft(series: pd.DataFrame, *, tool_length: float, depth: float,
@@ -102,7 +97,7 @@ def pool_replicates(passes: pd.DataFrame, swept=()) -> pd.DataFrame:
         n = len(group)
         means = group.draft_mean_n.to_numpy()
         spread = float(np.std(means, ddof=1)) if n > 1 else 0.0
-        ci = (T_975[n - 1] * spread / math.sqrt(n) if n > 1
+        ci = (t_975(n - 1) * spread / math.sqrt(n) if n > 1
               else float(group.draft_ci95_n.iloc[0]))
         rows.append({
             **dict(zip(columns, condition)),

@@ -56,6 +56,22 @@ def _parameters(materials: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
+    """One engine's calibrated c and phi with their 95 % intervals, and what they mean."""
+    specimens = calibration["specimens_per_fit"][engine]
+    interval = ("the 95 % intervals lie inside the tolerance"
+                if calibration[f"{engine}_interval_within_tolerance"]
+                else "the 95 % intervals do NOT lie inside the tolerance")
+    return {
+        "cohesion_pa": calibration[f"{engine}_cohesion_pa"],
+        "cohesion_ci95_pa": calibration[f"{engine}_cohesion_ci95_pa"],
+        "friction_angle_deg": calibration[f"{engine}_friction_angle_deg"],
+        "friction_angle_ci95_deg": calibration[f"{engine}_friction_angle_ci95_deg"],
+        "note": ("converged" if calibration[converged_key] else "NOT converged: closest iteration")
+                + f"; fit through {specimens} specimens' peaks; {interval}",
+    }
+
+
 def build_report(*, summary_path, config_path, histories: dict, materials: dict, drafts_path,
                  fit_path, analytic_path, measured_path, measured_summary_path,
                  figures: dict[str, tuple[str, str]]) -> str:
@@ -67,12 +83,9 @@ def build_report(*, summary_path, config_path, histories: dict, materials: dict,
     strengths = pd.DataFrame([
         {"source": "target", "cohesion_pa": calibration["target_cohesion_pa"],
          "friction_angle_deg": calibration["target_friction_angle_deg"], "note": calibration["target_source"]},
-        {"source": "YADE triaxial (bonded)", "cohesion_pa": calibration["yade_cohesion_pa"],
-         "friction_angle_deg": calibration["yade_friction_angle_deg"],
-         "note": "converged" if calibration["converged"] else "NOT converged: closest iteration"},
-        {"source": "LIGGGHTS shear box (SJKR)", "cohesion_pa": calibration["liggghts_cohesion_pa"],
-         "friction_angle_deg": calibration["liggghts_friction_angle_deg"],
-         "note": "converged" if calibration["liggghts_converged"] else "NOT converged: closest iteration"},
+        {"source": "YADE triaxial (bonded)", **_estimate(calibration, "yade", "converged")},
+        {"source": "LIGGGHTS shear box (hysteresis soil)",
+         **_estimate(calibration, "liggghts", "liggghts_converged")},
         {"source": "YADE shear box (check)", "cohesion_pa": calibration["shear_box_cohesion_pa"],
          "friction_angle_deg": calibration["shear_box_friction_angle_deg"], "note": "calibrated YADE material"},
     ])

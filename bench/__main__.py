@@ -96,7 +96,7 @@ def _bed(config: dict, out: Path) -> Path:
     """A settled, density-corrected bed of ``config`` with the LIGGGHTS soil the calibration
     starts from; returns its restart file."""
     write_soil_material(out / "material.json", liggghts_material(
-        config["contact"], config["liggghts_soil"], initial_micro(config["contact"])))
+        config["contact"], config["liggghts_soil"], initial_micro(config["liggghts_soil"])))
     steps = settle_bed(out / "bed", material_path=out / "material.json", seed=config["seed"],
                        particles=config["particles"], contact=config["contact"],
                        soil=config["soil"], bin_cfg=config["bin"], fill=config["fill"],

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from calibration.loop import Settings, best, converged, propose
+from calibration.loop import Settings, best, converged, interval_within_tolerance, propose
 from calibration.mohr import fit_envelope
 from calibration.shear_box import fit_shear
 from dempipe.atomic import read_json, write_csv, write_json, write_text
@@ -81,7 +81,7 @@ def _parameter_columns(engine: str, micro: dict, sections: dict) -> dict:
         bond = model["pfc3d"]["bond"]
         return {"bond_normal_strength_pa": bond["normal_strength_pa"],
                 "bond_shear_strength_pa": bond["shear_strength_pa"]}
-    return {"cohesion_energy_density_j_m3": model["liggghts"]["cohesion_energy_density_j_m3"]}
+    return {"plasticity_depth": model["liggghts"]["plasticity_depth"]}
 
 
 def history_table(fits: list[dict], engine: str, sections: dict) -> pd.DataFrame:
@@ -91,11 +91,13 @@ def history_table(fits: list[dict], engine: str, sections: dict) -> pd.DataFrame
     for fit in fits:
         micro = {"friction": fit["friction"], "strength_scale": fit["strength_scale"]}
         row = {"iteration": fit["iteration"], **micro, **_parameter_columns(engine, micro, sections)}
-        for point in fit["peaks"]:
-            row[f"{peak}_at_{load}_{point[load]:.6g}"] = point[peak]
-        row.update({key: fit[key] for key in ("cohesion_pa", "cohesion_se_pa",
-                                               "friction_angle_deg", "friction_angle_se_deg",
-                                               "converged")})
+        # the mean peak of the specimens at each stress
+        peaks = pd.DataFrame(fit["peaks"]).groupby(load, sort=True)[peak].mean()
+        for stress, value in peaks.items():
+            row[f"{peak}_at_{load}_{stress:.6g}"] = value
+        row.update({key: fit.get(key, float("nan")) for key in (
+            "points", "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",
+            "friction_angle_ci95_deg", "converged")})
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -126,8 +128,15 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
                            f"phi = {target['friction_angle_deg']:.4g} deg; {target['source']})\n\n"
                            + markdown_table(table)
                            + f"\nChosen: iteration {chosen['iteration']}"
-                           + (" (converged)\n" if chosen["converged"] else
-                              " (NOT converged: closest to the target)\n"))
+                           + (" (converged)" if chosen["converged"] else
+                              " (NOT converged: closest to the target)")
+                           + f": c = {chosen['cohesion_pa']:.4g} +- {chosen['cohesion_ci95_pa']:.2g} Pa, "
+                           f"phi = {chosen['friction_angle_deg']:.4g} +- "
+                           f"{chosen['friction_angle_ci95_deg']:.2g} deg (95 % intervals of the "
+                           f"fit through {chosen['points']} specimens' peaks); the intervals "
+                           + ("lie" if interval_within_tolerance(chosen, target, settings) else
+                              "do NOT lie")
+                           + " inside the tolerance.\n")
     micro = {"friction": chosen["friction"], "strength_scale": chosen["strength_scale"]}
     material = {
         "engine": engine,
@@ -138,6 +147,10 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
         "target": target,
         "cohesion_pa": chosen["cohesion_pa"],
         "friction_angle_deg": chosen["friction_angle_deg"],
+        "cohesion_ci95_pa": chosen["cohesion_ci95_pa"],
+        "friction_angle_ci95_deg": chosen["friction_angle_ci95_deg"],
+        "specimens": chosen["points"],
+        "interval_within_tolerance": interval_within_tolerance(chosen, target, settings),
         "micro": micro,
         **model_parameters(engine, micro, sections),
     }

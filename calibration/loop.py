@@ -67,6 +67,18 @@ def converged(result: dict, target: dict, settings: Settings) -> bool:
                 and abs(dc) <= settings.cohesion_tolerance_fraction)
 
 
+def interval_within_tolerance(result: dict, target: dict, settings: Settings) -> bool:
+    """Whether both 95 % intervals lie inside the tolerance around the target (False when an
+    interval is unknown: two points leave none)."""
+    dphi, dc = np.abs(misfit(result, target, settings))
+    scale = settings.cohesion_scale(target["cohesion_pa"])
+    half_phi, half_c = result["friction_angle_ci95_deg"], result["cohesion_ci95_pa"] / scale
+    if not (math.isfinite(half_phi) and math.isfinite(half_c)):
+        return False
+    return bool(dphi + half_phi <= settings.friction_angle_tolerance_deg
+                and dc + half_c <= settings.cohesion_tolerance_fraction)
+
+
 def score(result: dict, target: dict, settings: Settings) -> float:
     """Distance from the target in tolerances, both axes together (Euclidean): when one of c
     and phi cannot be reached, the other still decides."""

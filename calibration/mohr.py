@@ -4,8 +4,10 @@ Triaxial: the Coulomb line tau = c + sigma tan(phi) touches every Mohr circle of
 state (sigma3, sigma1) exactly when sigma1 = N sigma3 + 2 c sqrt(N), N = tan^2(45 + phi/2)
 (e.g. Craig, Soil Mechanics, 7th ed., eq. 4.6), so a least-squares line through the
 (sigma3, sigma1) points gives N and c. Shear box: tau_peak = c + sigma_n tan(phi) directly.
-Standard errors come from the regression's covariance (first-order propagation); two points
-determine the line exactly and leave no error estimate (NaN).
+Standard errors come from the regression's covariance (first-order propagation), and 95 %
+intervals are t(0.975, n - 2) of them; two points determine the line exactly and leave no
+error estimate (NaN). With several specimens (packing seeds) per stress, the points are every
+specimen's peak: the pooled fit's interval carries the specimen-to-specimen scatter.
 """
 
 from __future__ import annotations
@@ -14,6 +16,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from dempipe.stats import t_975
 
 
 class FitError(ValueError):
@@ -32,9 +36,16 @@ class Envelope:
     def shear_strength(self, normal_stress):
         return self.cohesion + np.asarray(normal_stress) * math.tan(math.radians(self.friction_angle))
 
+    def ci95(self, standard_error: float) -> float:
+        """Half-width of the 95 % interval: t(0.975, points - 2) standard errors (NaN from
+        two points, which leave no degrees of freedom)."""
+        return t_975(self.points - 2) * standard_error if self.points > 2 else math.nan
+
     def as_dict(self) -> dict:
         return {"cohesion_pa": self.cohesion, "friction_angle_deg": self.friction_angle,
                 "cohesion_se_pa": self.cohesion_se, "friction_angle_se_deg": self.friction_angle_se,
+                "cohesion_ci95_pa": self.ci95(self.cohesion_se),
+                "friction_angle_ci95_deg": self.ci95(self.friction_angle_se),
                 "points": self.points, "r_squared": self.r_squared}
 
 

@@ -16,7 +16,7 @@ from dempipe.atomic import read_json, read_print_table, read_table, write_csv, w
 from dempipe.contexts import (liggghts_material, liggghts_shear_box_context, shear_box_context,
                               yade_material)
 from dempipe.stage import render_input
-from meshes.surface import write_stl
+from meshes.surface import grid_quad, write_stl
 
 SHEAR_COLUMNS = ("shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_displacement_m")
 YADE_COLUMNS = SHEAR_COLUMNS + ("intact_bonds",)
@@ -29,23 +29,6 @@ def render_shear_box(material_path, out, *, seed: int, particles: dict, contact:
     material = yade_material(particles, contact, bond, micro)
     render_input("yade/shear_box.py.j2", shear_box_context(seed, particles, material, shear_box,
                                                            triaxial, normal_stress), out)
-
-
-def _grid(quad, size: float) -> tuple[np.ndarray, np.ndarray]:
-    """A planar quadrilateral (corners in order) as a grid of triangles no longer than
-    ``size`` a side: LIGGGHTS detected contacts unreliably on a few very large triangles (the
-    lid once passed through the specimen)."""
-    a, b, c, d = (np.asarray(p, float) for p in quad)
-    nu = max(1, int(np.ceil(np.linalg.norm(b - a) / size)))
-    nv = max(1, int(np.ceil(np.linalg.norm(d - a) / size)))
-    u, v = np.meshgrid(np.linspace(0, 1, nu + 1), np.linspace(0, 1, nv + 1), indexing="ij")
-    u, v = u[..., None], v[..., None]
-    points = ((1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d).reshape(-1, 3)
-    index = np.arange((nu + 1) * (nv + 1)).reshape(nu + 1, nv + 1)
-    corners = index[:-1, :-1], index[1:, :-1], index[1:, 1:], index[:-1, 1:]
-    triangles = np.concatenate([np.stack([corners[0], corners[1], corners[2]], -1).reshape(-1, 3),
-                                np.stack([corners[0], corners[2], corners[3]], -1).reshape(-1, 3)])
-    return points, triangles
 
 
 def box_meshes(context: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -70,7 +53,7 @@ def box_meshes(context: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     for name, quads in faces.items():
         points, triangles, offset = [], [], 0
         for quad in quads:
-            p, t = _grid(quad, context["mesh_size"])
+            p, t = grid_quad(quad, context["mesh_size"])
             points.append(p)
             triangles.append(t + offset)
             offset += len(p)
@@ -78,16 +61,26 @@ def box_meshes(context: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     return meshes
 
 
+# LIGGGHTS inputs built on the shear box's specimen
+LIGGGHTS_SPECIMEN_TEMPLATES = {"shear_box": "liggghts/shear_box.in.j2",
+                               "column": "liggghts/column.in.j2"}
+
+
 def render_liggghts_shear_box(micro_path, out, *, seed: int, particles: dict, contact: dict,
                               liggghts_soil: dict, shear_box: dict, fill: dict,
-                              normal_stress: float) -> dict:
-    """The LIGGGHTS shear-box deck for one normal stress, and its box meshes beside it."""
+                              normal_stress: float, test: str = "shear_box") -> dict:
+    """The LIGGGHTS shear-box deck for one normal stress, and its box meshes beside it
+    (``test="column"``: the same specimen, freed of its box as an unconfined column)."""
     model = liggghts_material(contact, liggghts_soil, read_json(micro_path))
     context = liggghts_shear_box_context(seed, particles, contact, model, shear_box, fill,
                                          normal_stress)
+    if test == "column":
+        # room for a slumping column to spread: a sphere leaving the box is a lost atom
+        side = context["side"]
+        context.update(box_xlo=-side, box_ylo=-side, box_xhi=2 * side, box_yhi=2 * side)
     for name, (points, triangles) in box_meshes(context).items():
         write_stl(Path(out).with_name(name), points, triangles)
-    render_input("liggghts/shear_box.in.j2", context, out)
+    render_input(LIGGGHTS_SPECIMEN_TEMPLATES[test], context, out)
     return context
 
 
@@ -114,10 +107,12 @@ def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float) -> dict:
     return summary
 
 
-def shear_strength_table(curve_paths: dict) -> pd.DataFrame:
-    """One row per normal stress, sorted by it."""
-    rows = [summarise_shear(read_shear_curve(path), stress) for stress, path in curve_paths.items()]
-    return pd.DataFrame(rows).sort_values("applied_normal_stress_pa", ignore_index=True)
+def shear_strength_table(runs) -> pd.DataFrame:
+    """One row per run, ``runs`` being (applied normal stress, curve path) pairs (several
+    specimens may share a stress), sorted by the stress."""
+    rows = [summarise_shear(read_shear_curve(path), stress) for stress, path in runs]
+    return pd.DataFrame(rows).sort_values("applied_normal_stress_pa", ignore_index=True,
+                                          kind="stable")
 
 
 def fit_shear(table: pd.DataFrame):
@@ -125,8 +120,8 @@ def fit_shear(table: pd.DataFrame):
     return fit_coulomb(table.normal_stress_at_peak_pa, table.peak_tau_pa)
 
 
-def tabulate_shear(curve_paths: dict, table_path, fit_path=None) -> dict:
-    table = shear_strength_table(curve_paths)
+def tabulate_shear(runs, table_path, fit_path=None) -> dict:
+    table = shear_strength_table(runs)
     write_csv(table_path, table)
     fit = fit_shear(table).as_dict()
     if fit_path is not None:

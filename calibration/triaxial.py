@@ -36,6 +36,7 @@ def write_run_summary(curve_path, provenance_path, summary_path) -> dict:
     provenance = read_json(provenance_path)
     summary = summarise_curve(read_curve(curve_path))
     summary["confining_pressure_pa"] = provenance["parameters"]["sigma3"]
+    summary["seed"] = provenance["seed"]
     summary["inertial_number"] = provenance["reported"]["inertial_number"]
     summary["porosity_consolidated"] = provenance["reported"]["porosity_consolidated"]
     summary["particles"] = provenance["particles"]
@@ -46,8 +47,9 @@ def write_run_summary(curve_path, provenance_path, summary_path) -> dict:
 
 
 def tabulate_runs(summary_paths, table_path) -> pd.DataFrame:
-    """One row per confining pressure, sorted by it."""
-    table = pd.DataFrame([read_json(path) for path in summary_paths]).sort_values("confining_pressure_pa", ignore_index=True)
+    """One row per run (several specimens may share a confining pressure), sorted by it."""
+    table = pd.DataFrame([read_json(path) for path in summary_paths]).sort_values(
+        "confining_pressure_pa", ignore_index=True, kind="stable")
     write_csv(table_path, table)
     return table
 

@@ -70,17 +70,19 @@ calibration:
   cohesion_tolerance_fraction: 0.1
   max_iterations: 8
 
-liggghts_soil:                    # the bin's soil in LIGGGHTS: SJKR cohesion + CDT rolling friction
-  # Starting SJKR cohesion energy density; the calibration scales it (and sets the friction)
-  # until the LIGGGHTS shear box gives the same c and phi as the target.
-  cohesion_energy_density_j_m3: 3.0e+5
-  # SJKR pulls touching spheres together in proportion to their contact area, like a
-  # negative normal stiffness: at 1e7 J/m3 the shear-box specimen collapsed under its own
-  # cohesion (measured), so the search stays at or below 3e6 J/m3.
-  cohesion_scale_max: 10
-  # SJKR reaches the target's phi but not its c (README, Calibration (LIGGGHTS soil)): four
-  # iterations of three 400-sphere shear boxes (about 45 s each on one core) show the loop
-  # and keep the paper case inside 30 minutes; the best iteration is used.
+liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
+  # The calibration starts here and scales the plasticity depth (and sets the friction)
+  # until the LIGGGHTS shear box gives the target's c and phi. Adhesion raises the friction
+  # angle, so the friction starts low: on the quick specimens (3 seeds, 10 and 40 kPa)
+  # friction 0.1 at 15 x 1.5e-3 gave c = 6.8 +- 6.6 kPa, phi = 34 +- 8 deg.
+  friction: 0.1
+  # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
+  # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
+  plasticity_depth: 0.02
+  adhesion_stiffness_ratio: 1.0   # kc / Kn
+  # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
+  # stress and unloaded before use, the way a soil bin is compacted.
+  compaction_stress_pa: 20000
   max_iterations: 4
 
 tool:                             # parametric duck-foot sweep (meshes/sweep.py); or give cad: {file: ...}

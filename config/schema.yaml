@@ -232,6 +232,15 @@ properties:
       friction_angle_tolerance_deg: {type: number, exclusiveMinimum: 0, maximum: 20, default: 1.0}
       cohesion_tolerance_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1}
       max_iterations: {type: integer, minimum: 1, maximum: 30}
+      specimens_per_stress:
+        description: >-
+          Virtual test specimens (packing seeds seed, seed + 1, ...) at each confining or
+          normal stress, in both engines' calibrations. c and phi come from one Coulomb fit
+          through every specimen's peak, so their 95 % intervals hold the specimen scatter.
+        type: integer
+        minimum: 1
+        maximum: 10
+        default: 3
       friction_min: {type: number, minimum: 0, maximum: 2, default: 0.05}
       friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
       bond_strength_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4}
@@ -239,20 +248,48 @@ properties:
 
   liggghts_soil:
     description: >-
-      The soil of the LIGGGHTS bin. LIGGGHTS-PUBLIC 3.8 has no bonded-particle model, so the
-      bin's spheres have the linear contacts of `contact` plus SJKR cohesion and CDT rolling
-      friction (coefficient contact.rolling_resistance). The calibration loop fits the friction
-      and a factor on the cohesion energy density to the same target, with the LIGGGHTS direct
-      shear box (the `shear_box` section's specimen, stresses and speed).
+      The soil of the LIGGGHTS bin. LIGGGHTS-PUBLIC 3.8 has no bonded-particle model; the
+      bin's spheres use hooke/hysteresis (Walton-Braun / Luding: plastic loading at
+      contact.shear_stiffness_n_m, elastic unloading at contact.normal_stiffness_n_m, an
+      adhesive branch that holds tension) with CDT rolling friction (coefficient
+      contact.rolling_resistance). A contact pressed past its plastic range holds a fixed
+      pull-off force, proportional to the plasticity depth (dempipe/contact.py), so the bed
+      and every specimen are compacted at compaction_stress_pa before use, as a soil bin is
+      prepared. The calibration loop fits the friction and a factor on the plasticity depth
+      to the same target, with the LIGGGHTS direct shear box (the `shear_box` section's
+      specimen, stresses and speed).
     type: object
     additionalProperties: false
-    required: [cohesion_energy_density_j_m3]
+    required: [friction, plasticity_depth, adhesion_stiffness_ratio, compaction_stress_pa]
     properties:
-      cohesion_energy_density_j_m3:
-        description: SJKR cohesion energy density the calibration starts from.
+      friction:
+        description: >-
+          Friction coefficient between soil spheres the calibration starts from (the
+          adhesion raises the soil's friction angle, so it starts below contact.friction).
+        type: number
+        minimum: 0
+        maximum: 2
+      plasticity_depth:
+        description: >-
+          coefficientPlasticityDepth the calibration starts from: a contact's plastic range
+          as a fraction of 2 R* (the pull-off force of a compacted contact grows with it).
         type: number
         exclusiveMinimum: 0
-        maximum: 1.0e+10
+        maximum: 0.5
+      adhesion_stiffness_ratio:
+        description: >-
+          Adhesive stiffness kc over contact.normal_stiffness_n_m. At most 1: a steeper
+          adhesive branch would set the time step.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+      compaction_stress_pa:
+        description: >-
+          Vertical stress at which the bed (a plate on its surface) and every shear-box
+          specimen (its lid) are compacted, then unloaded, before use.
+        type: number
+        minimum: 100
+        maximum: 1.0e+6
       max_iterations:
         description: Iteration limit of the LIGGGHTS calibration (default calibration.max_iterations).
         type: integer
@@ -260,8 +297,8 @@ properties:
         maximum: 30
       friction_min: {type: number, minimum: 0, maximum: 2, default: 0.001}
       friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
-      cohesion_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4}
-      cohesion_scale_max: {type: number, minimum: 1, maximum: 1.0e+6, default: 1.0e+4}
+      cohesion_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3}
+      cohesion_scale_max: {type: number, minimum: 1, maximum: 1.0e+3, default: 100}
 
   measurements:
     description: >-

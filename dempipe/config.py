@@ -183,10 +183,12 @@ def _cross_checks(config: dict) -> list[str]:
         if any(b_ <= a for a, b_ in zip(values, values[1:])):
             problems.append(f"{key}: value {values} is not allowed; allowed: strictly increasing values")
     problems += _calibration_checks(config["calibration"], config["contact"])
-    low, high = config["liggghts_soil"]["friction_min"], config["liggghts_soil"]["friction_max"]
-    if not low <= config["contact"]["friction"] <= high:
-        problems.append(f"contact.friction: value {config['contact']['friction']} lies outside "
-                        f"liggghts_soil.friction_min/max = [{low}, {high}]; allowed: inside them")
+    soil = config["liggghts_soil"]
+    if not soil["friction_min"] <= soil["friction"] <= soil["friction_max"]:
+        problems.append(f"liggghts_soil.friction: value {soil['friction']} lies outside "
+                        f"liggghts_soil.friction_min/max = [{soil['friction_min']}, "
+                        f"{soil['friction_max']}]; allowed: inside them")
+    problems += _liggghts_soil_checks(config["contact"])
     for key, path in config.get("measurements", {}).items():
         if not (REPOSITORY / path).is_file():
             problems.append(f"measurements.{key}: value {path!r} is not a file in the "
@@ -203,6 +205,22 @@ def _cross_checks(config: dict) -> list[str]:
             f"= {t['max_inertial_number']}; allowed: a rate up to "
             f"{t['strain_rate_1_s'] * t['max_inertial_number'] / inertial:.3g} 1/s")
     return problems
+
+
+def _liggghts_soil_checks(contact_cfg: dict) -> list[str]:
+    """What hooke/hysteresis needs of the contact section: it unloads at Kn and loads at Ks,
+    so Kn > Ks (LIGGGHTS divides by k2max - k1), and its dashpot, set from the damping ratio
+    of Kn, is sqrt(Kn / Ks) times that ratio of Ks, which must stay under critical."""
+    kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
+    if ks >= kn:
+        return [f"contact.shear_stiffness_n_m: value {ks} is not below contact.normal_stiffness_n_m"
+                f" = {kn}; allowed: < normal_stiffness_n_m (the LIGGGHTS soil loads at Ks and "
+                "unloads at Kn)"]
+    zeta = contact_cfg["viscous_damping_normal"]
+    if zeta * (kn / ks) ** 0.5 >= 1.0:
+        return [f"contact.viscous_damping_normal: value {zeta} is overdamped for the LIGGGHTS "
+                f"soil (Kn/Ks = {kn / ks:.4g}); allowed: < {(ks / kn) ** 0.5:.4g}"]
+    return []
 
 
 def _calibration_checks(calibration: dict, contact_cfg: dict) -> list[str]:

@@ -9,9 +9,17 @@ fractions of critical damping. The engines parameterise the same physics differe
   modulus cannot give one kn for every pair of a polydisperse packing, so E is chosen to give
   the PFC3D kn for a pair of mean-radius spheres (E = kn / r_mean); pairs of small spheres are
   softer, pairs of large ones stiffer, by up to the radius ratio.
-* LIGGGHTS's hooke/stiffness model takes kn and kt directly, and a normal damping coefficient
-  that it multiplies by the pair's effective mass (absolute_damping off): for a damping ratio
-  zeta, gamma = 2 zeta sqrt(kn / m_eff), evaluated for a pair of mean-mass spheres.
+* LIGGGHTS's hooke/stiffness model (the bin's walls and the tool) takes kn and kt directly,
+  and a normal damping coefficient that it multiplies by the pair's effective mass
+  (absolute_damping off): for a damping ratio zeta, gamma = 2 zeta sqrt(kn / m_eff),
+  evaluated for a pair of mean-mass spheres.
+* The soil itself is LIGGGHTS's hooke/hysteresis (Walton-Braun / Luding): a contact loads
+  along a soft plastic spring k1, unloads and reloads along a stiffer elastic one k2 and
+  holds tension along an adhesive branch -kc delta. PFC3D's Kn is the elastic stiffness
+  (k2 at its limit, k2max) and Ks the plastic one, which hooke/hysteresis also uses
+  tangentially (kt = k1), so coefficientMaxElasticStiffness = Kn / Ks. k1 comes from a
+  Young's modulus through Hertz-like scaling at a characteristic velocity; the modulus is
+  chosen to give Ks for a pair of mean spheres. See ``hysteresis_pull_off`` for the tension.
 """
 
 from __future__ import annotations
@@ -103,3 +111,65 @@ def class_counts(radii: list[float], total: int) -> list[int]:
     for i in sorted(range(len(raw)), key=lambda i: counts[i] - raw[i])[: total - sum(counts)]:
         counts[i] += 1
     return counts
+
+
+# hooke/hysteresis derives k1 from a modulus at this impact speed (m/s); fixed, documented
+CHARACTERISTIC_VELOCITY = 1.0
+# Poisson's ratio behind the modulus (LIGGGHTS needs one; it only rescales the modulus)
+POISSON = 0.3
+
+
+def pair_mass(r1: float, r2: float, density: float) -> float:
+    m1, m2 = sphere_mass(r1, density), sphere_mass(r2, density)
+    return m1 * m2 / (m1 + m2)
+
+
+def hooke_stiffness(young: float, r1: float, r2: float, density: float,
+                    velocity: float = CHARACTERISTIC_VELOCITY, poisson: float = POISSON) -> float:
+    """LIGGGHTS's hooke kn for a sphere pair: 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^(1/5)."""
+    y_eff = young / (2.0 * (1.0 - poisson**2))
+    root_r = math.sqrt(r1 * r2 / (r1 + r2))
+    m_eff = pair_mass(r1, r2, density)
+    return 16.0 / 15.0 * root_r * y_eff * (15.0 * m_eff * velocity**2 / (16.0 * root_r * y_eff)) ** 0.2
+
+
+def young_for_hooke_stiffness(stiffness: float, radius: float, density: float,
+                              velocity: float = CHARACTERISTIC_VELOCITY,
+                              poisson: float = POISSON) -> float:
+    """The modulus for which ``hooke_stiffness`` of two spheres of ``radius`` is ``stiffness``
+    (the formula inverted: kn = (16/15)^(4/5) (sqrt(R*) Y*)^(4/5) (m* V^2)^(1/5))."""
+    root_r = math.sqrt(radius / 2.0)
+    m_eff = sphere_mass(radius, density) / 2.0
+    y_eff = (stiffness / ((16.0 / 15.0) ** 0.8 * (m_eff * velocity**2) ** 0.2)) ** 1.25 / root_r
+    return y_eff * 2.0 * (1.0 - poisson**2)
+
+
+def restitution(damping_ratio: float) -> float:
+    """Coefficient of restitution of a linear dashpot at ``damping_ratio`` of critical."""
+    return math.exp(-math.pi * damping_ratio / math.sqrt(1.0 - damping_ratio**2))
+
+
+def hysteresis_limit_overlap(stiffness_ratio: float, plasticity_depth: float, reff: float) -> float:
+    """Overlap past which a hooke/hysteresis contact is elastic (k2 = k2max): the contact's
+    plastic range, k2max / (k2max - k1) * phiF * 2 R*."""
+    return stiffness_ratio / (stiffness_ratio - 1.0) * plasticity_depth * 2.0 * reff
+
+
+def hysteresis_pull_off(plastic_stiffness: float, stiffness_ratio: float, adhesion_ratio: float,
+                        plasticity_depth: float, reff: float, max_overlap: float) -> float:
+    """Largest tension (N, positive) a hooke/hysteresis contact holds once loaded to ``max_overlap``.
+
+    k1 = ``plastic_stiffness``, k2max = ratio * k1, kc = ``adhesion_ratio`` * k1 (LIGGGHTS's
+    coefficientAdhesionStiffness). Below the limit overlap the unloading stiffness is
+    k2 = k1 + (k2max - k1) delta_max / delta_lim and the branch meets -kc delta at a tension
+    kc (k2 - k1) delta_max / (k2 + kc); past it the contact is elastic and the tension stays at
+    kc k2max / (k2max + kc) * phiF * 2 R*, whatever the load was. Read from LIGGGHTS-PUBLIC
+    3.8's normal_model_hooke_hysteresis.h; the two-sphere engine test checks it.
+    """
+    k1 = plastic_stiffness
+    k2max, kc = stiffness_ratio * k1, adhesion_ratio * k1
+    limit = hysteresis_limit_overlap(stiffness_ratio, plasticity_depth, reff)
+    if max_overlap >= limit:
+        return kc * k2max / (k2max + kc) * plasticity_depth * 2.0 * reff
+    k2 = k1 + (k2max - k1) * max_overlap / limit
+    return kc * (k2 - k1) * max_overlap / (k2 + kc)

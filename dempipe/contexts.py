@@ -26,26 +26,55 @@ def soil_model_context(particles: dict, contact_cfg: dict, model: dict, timestep
                        wall_friction: float) -> dict:
     """Context of ``liggghts/soil_model.in.j2``, shared by the fill, the passes and the shear box.
 
-    ``model`` is the LIGGGHTS soil (``liggghts_material``): friction, SJKR cohesion energy
-    density and rolling friction, from the calibration.
+    ``model`` is the LIGGGHTS soil (``liggghts_material``): friction, rolling friction and the
+    hysteresis model's plasticity depth and adhesion, from the calibration. Kn is the elastic
+    stiffness and Ks the plastic one (dempipe/contact.py); the damping ratios are of Kn.
     """
     r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
                                  particles["size_classes"])
     mass = contact.sphere_mass(r_mean, particles["density_kg_m3"])
     kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
+    ratio = kn / ks
     return {
         "kn": kn,
         "kt": ks,
         "gamman": contact.liggghts_damping(contact_cfg["viscous_damping_normal"], kn, mass),
         "gammat": contact.liggghts_damping(contact_cfg["viscous_damping_shear"], ks, mass),
         "friction": model["friction"],
-        "cohesion_energy_density": model["cohesion_energy_density_j_m3"],
         "rolling_friction": model["rolling_friction"],
         "wall_friction": wall_friction,
-        "young_equivalent": contact.yade_young_modulus(kn, r_mean),
-        "poisson_equivalent": 0.3,
+        "young": contact.young_for_hooke_stiffness(ks, r_mean, particles["density_kg_m3"]),
+        "poisson": contact.POISSON,
+        "characteristic_velocity": contact.CHARACTERISTIC_VELOCITY,
+        # hooke/hysteresis damps relative to k1 = Ks: the same dashpot is zeta of Kn
+        "restitution": contact.restitution(contact_cfg["viscous_damping_normal"] * ratio**0.5),
+        "stiffness_ratio": ratio,
+        "adhesion_coefficient": model["adhesion_stiffness_ratio"] * ratio,
+        "plasticity_depth": model["plasticity_depth"],
         "timestep": timestep,
         "skin": 0.2 * particles["radius_min_m"],
+    }
+
+
+def pull_off_context(particles: dict, contact_cfg: dict, model: dict, *, radius: float,
+                     max_overlap: float) -> dict:
+    """Context of ``liggghts/pull_off.in.j2``: two spheres of ``radius`` pressed to
+    ``max_overlap`` and pulled apart, slowly enough (1 mm/s, then 0.2 mm/s) for the dashpot to
+    add under a thousandth of the contact force."""
+    dt = contact.liggghts_timestep(particles, contact_cfg, 0.1)
+    gap = 0.1 * max_overlap
+    press_speed, pull_speed = 1e-3, 2e-4
+    return {
+        **soil_model_context(particles, contact_cfg, model, dt, wall_friction=0.0),
+        "box_lo": -4 * radius, "box_hi": 6 * radius,
+        "diameter": 2 * radius,
+        "density": particles["density_kg_m3"],
+        "start_distance": 2 * radius + gap,
+        "press_speed": press_speed,
+        "pull_speed": pull_speed,
+        "press_steps": round((max_overlap + gap) / press_speed / dt),
+        "pull_steps": round((max_overlap + 2 * gap) / pull_speed / dt),
+        "force_file": "force.txt",
     }
 
 
@@ -61,11 +90,13 @@ def bin_context(particles: dict, contact_cfg: dict, model: dict, bin_cfg: dict,
 
 
 def liggghts_material(contact_cfg: dict, liggghts_soil: dict, micro: dict) -> dict:
-    """The LIGGGHTS soil for calibrated micro-parameters (friction, cohesion scale)."""
+    """The LIGGGHTS soil for calibrated micro-parameters: the friction, and the cohesion scale
+    as a factor on the plasticity depth (a saturated contact's pull-off is proportional to it)."""
     return {
         "friction": micro["friction"],
-        "cohesion_energy_density_j_m3": (micro["strength_scale"]
-                                         * liggghts_soil["cohesion_energy_density_j_m3"]),
+        "plasticity_depth": micro["strength_scale"] * liggghts_soil["plasticity_depth"],
+        "adhesion_stiffness_ratio": liggghts_soil["adhesion_stiffness_ratio"],
+        "compaction_stress_pa": liggghts_soil["compaction_stress_pa"],
         "rolling_friction": contact_cfg["rolling_resistance"],
     }
 
@@ -95,6 +126,37 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, model: dict, soi
         "density": particles["density_kg_m3"],
         "insertion_fraction": fill["insertion_volume_fraction"],
         "seeds": liggghts_seeds(seed, len(radii) + 2),
+        **_compaction_plate(particles, model, bin_cfg, dt),
+    }
+
+
+PLATE_SPEED = 1.0  # m/s, the compaction plate's speed in contact
+
+
+def _compaction_plate(particles: dict, model: dict, bin_cfg: dict, dt: float) -> dict:
+    """The plate that compacts the bed (``liggghts/compact.in.j2``), a little inside the
+    walls so it never touches them, with its triangles no longer than a small diameter."""
+    gap, r_min = 0.25 * particles["radius_min_m"], particles["radius_min_m"]
+    length, width = bin_cfg["length_m"], bin_cfg["width_m"]
+    area = (length - 2 * gap) * (width - 2 * gap)
+    stress = model["compaction_stress_pa"]
+    return {
+        "plate_file": "plate.stl",
+        "plate_corners": [[gap, gap], [length - gap, gap], [length - gap, width - gap],
+                          [gap, width - gap]],
+        "plate_mesh_size": 2 * r_min,
+        "plate_x": 0.5 * length,
+        "plate_y": 0.5 * width,
+        "plate_clearance": 0.5 * r_min,
+        "plate_area": area,
+        "plate_force": stress * area,
+        "plate_target": -stress * area,
+        # well under the servo's limit of skin / (2 dt)
+        "plate_max_speed": min(0.5, 0.02 * r_min / dt),
+        # In contact the servo moves at ratio * r_min / dt (a tenth of it near the target):
+        # PLATE_SPEED, slow beside a tool pass. A gain from the bed's stiffness, as for the
+        # shear box's lid, drove the plate at tens of m/s and it chattered on the bed.
+        "plate_ratio": PLATE_SPEED * dt / r_min,
     }
 
 
@@ -159,9 +221,10 @@ def pass_context(particles: dict, contact_cfg: dict, model: dict, bin_cfg: dict,
     }
 
 
-def initial_micro(contact_cfg: dict) -> dict:
-    """The micro-parameters the calibration starts from: the config's own (Table 3) values."""
-    return {"friction": contact_cfg["friction"], "strength_scale": 1.0}
+def initial_micro(section: dict) -> dict:
+    """The micro-parameters a calibration starts from: the friction of its config section
+    (``contact``, Table 3, for YADE; ``liggghts_soil`` for LIGGGHTS) at strength factor 1."""
+    return {"friction": section["friction"], "strength_scale": 1.0}
 
 
 def yade_material(particles: dict, contact_cfg: dict, bond: dict, micro: dict) -> dict:
@@ -242,12 +305,17 @@ def shear_box_geometry(particles: dict, count: int) -> dict:
     return {"side": side, "plane": 0.3 * side, "cloud_height": solid / (0.25 * side**2)}
 
 
-def _servo_ratio(normal_stress: float, particles: dict, contact_cfg: dict, dt: float) -> float:
+def _servo_ratio(normal_stress: float, particles: dict, stiffness: float, dt: float) -> float:
     """LIGGGHTS's servo ratio for a 0.002 s response (see liggghts_shear_box_context)."""
-    # force / stiffness = sigma * side^2 / (kn * side^2 / d_max^2), independent of the side
-    compliance = normal_stress * (2 * particles["radius_max_m"]) ** 2 / contact_cfg["normal_stiffness_n_m"]
-    fast_speed = 10.0 * compliance / 0.002
+    # force / stiffness = sigma * side^2 / (k * side^2 / d_max^2), independent of the side
+    compliance = normal_stress * (2 * particles["radius_max_m"]) ** 2 / stiffness
+    # Not slower than 0.1 m/s: a lid set down from the compaction stress to 1 kPa crept at
+    # under a mm/s onto the rebounded specimen and did not reach its stress in 2 s.
+    fast_speed = max(10.0 * compliance / 0.002, 0.1)
     return fast_speed * dt / particles["radius_min_m"]
+
+
+COLUMN_STAND_TIME_S = 0.5  # twice the free-fall time over a quick specimen's height
 
 
 def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, model: dict,
@@ -271,12 +339,19 @@ def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, mo
         "lid_x_span": (-0.05 * side, (1.05 + shear_box["max_shear_displacement"]) * side),
         "normal_force": normal_stress_pa * side**2,
         "lid_target": -normal_stress_pa * side**2,
+        # a test above the compaction stress compacts the specimen itself
+        "compact": int(model["compaction_stress_pa"] > normal_stress_pa),
+        "compaction_force": model["compaction_stress_pa"] * side**2,
+        "compaction_target": -model["compaction_stress_pa"] * side**2,
         # The servo: the lid may cross the box side in a second before it touches; in contact
         # its speed near the target, a tenth of ratio * r_min / dt per unit relative error,
         # closes the error in about 0.002 s on a bed as stiff as one contact per particle under
         # the lid (stiffness kn * (side / d_max)^2), many contact durations.
         "lid_max_speed": side,
-        "lid_ratio": _servo_ratio(normal_stress_pa, particles, contact_cfg, dt),
+        "lid_ratio": _servo_ratio(normal_stress_pa, particles, contact_cfg["normal_stiffness_n_m"], dt),
+        # compaction loads the contacts along their plastic (Ks) branch
+        "compaction_ratio": _servo_ratio(model["compaction_stress_pa"], particles,
+                                         contact_cfg["shear_stiffness_n_m"], dt),
         "class_radii": radii,
         "mass_fraction": 1.0 / len(radii),
         "density": particles["density_kg_m3"],
@@ -291,6 +366,8 @@ def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, mo
         "max_checks": max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"])),
         "shear_velocity": shear_box["shear_velocity_m_s"],
         "shear_steps": shear_steps,
+        # the unconfined column (liggghts/column.in.j2) stands this long under gravity
+        "stand_steps": round(COLUMN_STAND_TIME_S / dt),
         "record_every": max(1, shear_steps // 200),
         "mesh_size": 2 * particles["radius_min_m"],
         "lower_file": "lower.stl",

@@ -10,6 +10,7 @@ from analysis.packing import tabulate_bed
 from dempipe.atomic import read_json, write_json
 from dempipe.contexts import corrected_density, densify_context, fill_context, pass_context
 from dempipe.stage import render_input, run_input
+from meshes.surface import grid_quad, write_stl
 from meshes.tool import metadata_path, place_tool
 
 
@@ -20,9 +21,13 @@ def soil_model(material_path) -> dict:
 
 def render_fill(material_path, out, *, seed: int, particles: dict, contact: dict, soil: dict,
                 bin_cfg: dict, fill: dict) -> None:
-    render_input("liggghts/fill.in.j2", fill_context(seed, particles, contact,
-                                                     soil_model(material_path), soil, bin_cfg,
-                                                     fill), out)
+    """The fill deck, and beside it the compaction plate's mesh (at z = 0; the deck lifts it)."""
+    context = fill_context(seed, particles, contact, soil_model(material_path), soil, bin_cfg,
+                           fill)
+    corners = [(x, y, 0.0) for x, y in context["plate_corners"]]
+    write_stl(Path(out).with_name(context["plate_file"]),
+              *grid_quad(corners, context["plate_mesh_size"]))
+    render_input("liggghts/fill.in.j2", context, out)
 
 
 def render_densify(material_path, packing_path, out, *, particles: dict, contact: dict,
@@ -81,7 +86,7 @@ def settle_bed(folder, *, material_path, seed: int, particles: dict, contact: di
         if step == "fill":
             render_fill(material_path, out / "fill.in", seed=seed, particles=particles,
                         contact=contact, soil=soil, bin_cfg=bin_cfg, fill=fill)
-            deck, inputs = out / "fill.in", {}
+            deck, inputs = out / "fill.in", {"plate_file": out / "plate.stl"}
         else:
             render_densify(material_path, folder / "fill" / "packing.json", out / "densify.in",
                            particles=particles, contact=contact, bin_cfg=bin_cfg, fill=fill,

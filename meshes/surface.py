@@ -127,3 +127,20 @@ class gmsh_session:
 
         gmsh.finalize()
         return False
+
+
+def grid_quad(quad, size: float) -> tuple[np.ndarray, np.ndarray]:
+    """A planar quadrilateral (corners in order) as a grid of triangles no longer than
+    ``size`` a side: LIGGGHTS detected contacts unreliably on a few very large triangles (the
+    lid once passed through the specimen)."""
+    a, b, c, d = (np.asarray(p, float) for p in quad)
+    nu = max(1, int(np.ceil(np.linalg.norm(b - a) / size)))
+    nv = max(1, int(np.ceil(np.linalg.norm(d - a) / size)))
+    u, v = np.meshgrid(np.linspace(0, 1, nu + 1), np.linspace(0, 1, nv + 1), indexing="ij")
+    u, v = u[..., None], v[..., None]
+    points = ((1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d).reshape(-1, 3)
+    index = np.arange((nu + 1) * (nv + 1)).reshape(nu + 1, nv + 1)
+    corners = index[:-1, :-1], index[1:, :-1], index[1:, 1:], index[:-1, 1:]
+    triangles = np.concatenate([np.stack([corners[0], corners[1], corners[2]], -1).reshape(-1, 3),
+                                np.stack([corners[0], corners[2], corners[3]], -1).reshape(-1, 3)])
+    return points, triangles

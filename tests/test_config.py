@@ -269,3 +269,22 @@ def test_a_cad_tool_has_no_geometry_to_sweep(raw):
     raw["study"]["sweep"] = {"tool.geometry.wing_span_m": [0.2, 0.3]}
     with pytest.raises(ConfigError, match=r"study\.sweep\.tool\.geometry\.wing_span_m: a CAD tool"):
         validate_config(raw)
+
+
+@pytest.mark.parametrize("section, changes, message", [
+    # hooke/hysteresis unloads at Kn and loads at Ks: LIGGGHTS divides by Kn - Ks
+    ("contact", {"shear_stiffness_n_m": 1.0e6},
+     r"contact\.shear_stiffness_n_m: value 1000000\.0 is not below contact\.normal_stiffness_n_m"),
+    # the damping ratio of Kn is sqrt(Kn/Ks) = 4 times that of Ks: 0.3 of Kn is overdamped there
+    ("contact", {"shear_stiffness_n_m": 6.25e4, "viscous_damping_normal": 0.3},
+     r"contact\.viscous_damping_normal: value 0\.3 is overdamped for the LIGGGHTS soil \(Kn/Ks = 16\); allowed: < 0\.25"),
+    ("liggghts_soil", {"adhesion_stiffness_ratio": 2.0},
+     r"liggghts_soil\.adhesion_stiffness_ratio: value 2\.0 is not allowed; allowed: a number in \(0, 1\]"),
+    ("liggghts_soil", {"plasticity_depth": 0},
+     r"liggghts_soil\.plasticity_depth: value 0 is not allowed"),
+    ("liggghts_soil", {"friction": 3.0}, r"liggghts_soil\.friction: value 3\.0 is not allowed"),
+])
+def test_liggghts_soil_the_engine_would_refuse_fails_at_validation(raw, section, changes, message):
+    raw[section].update(changes)
+    with pytest.raises(ConfigError, match=message):
+        validate_config(raw)

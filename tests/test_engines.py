@@ -14,8 +14,11 @@ from calibration.mohr import fit_envelope
 from calibration.shear_box import (fit_shear, read_shear_curve, render_liggghts_shear_box,
                                    summarise_shear)
 from calibration.triaxial import read_curve, summarise_curve
-from dempipe.contexts import (initial_micro, liggghts_material, pass_context, shear_box_context,
-                              triaxial_context, yade_material)
+from dempipe import contact
+from dempipe.atomic import read_print_table
+from dempipe.contexts import (initial_micro, liggghts_material, pass_context, pull_off_context,
+                              shear_box_context, triaxial_context,
+                              yade_material)
 from dempipe.soil_bin import settle_bed, write_soil_material
 from dempipe.atomic import read_json, write_json
 from dempipe.config import load_config
@@ -33,7 +36,7 @@ def bed_steps(tmp_path_factory, quick):
     """A quick bed with the LIGGGHTS soil the calibration starts from: fill, then corrected."""
     folder = tmp_path_factory.mktemp("bed")
     write_soil_material(folder / "material.json", liggghts_material(
-        quick["contact"], quick["liggghts_soil"], initial_micro(quick["contact"])))
+        quick["contact"], quick["liggghts_soil"], initial_micro(quick["liggghts_soil"])))
     return settle_bed(folder, material_path=folder / "material.json", seed=quick["seed"],
                       particles=quick["particles"], contact=quick["contact"], soil=quick["soil"],
                       bin_cfg=quick["bin"], fill=quick["fill"], time_limit_s=300)
@@ -196,8 +199,73 @@ def liggghts_shear_run(folder, config, micro, stress):
                      seed=config["seed"], time_limit_s=300)
 
 
+def pull_off_curve(folder, config, model, radius, max_overlap):
+    render_input("liggghts/pull_off.in.j2", pull_off_context(
+        config["particles"], config["contact"], model, radius=radius, max_overlap=max_overlap),
+        folder / "pull.in")
+    run_input("liggghts", folder / "pull.in", outputs={"force_file": folder / "out" / "force.txt"},
+              log_path=folder / "run.log", provenance_path=folder / "out" / "prov.json",
+              seed=None, time_limit_s=120)
+    return read_print_table(folder / "out" / "force.txt", ("overlap_m", "force_n"), "pull-off curve")
+
+
+@pytest.mark.parametrize("load", [0.5, 3.0], ids=["inside-plastic-range", "past-plastic-range"])
+def test_two_soil_spheres_hold_the_pull_off_their_contact_parameters_predict(tmp_path, quick, load):
+    model = liggghts_material(quick["contact"], quick["liggghts_soil"], initial_micro(quick["liggghts_soil"]))
+    particles = quick["particles"]
+    radius = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
+                                 particles["size_classes"])
+    # the contact the config describes: loading at Ks, unloading at Kn, adhesion kc = ratio Kn
+    ks, kn = quick["contact"]["shear_stiffness_n_m"], quick["contact"]["normal_stiffness_n_m"]
+    adhesion = model["adhesion_stiffness_ratio"] * kn / ks
+    reff = radius / 2
+    limit = contact.hysteresis_limit_overlap(kn / ks, model["plasticity_depth"], reff)
+    curve = pull_off_curve(tmp_path, quick, model, radius, load * limit)
+    predicted = contact.hysteresis_pull_off(ks, kn / ks, adhesion, model["plasticity_depth"],
+                                            reff, load * limit)
+    # pressed along the plastic branch Ks, the elastic Kn past its range (repulsion positive)
+    pressed = ks * min(load, 1.0) * limit + kn * max(load - 1.0, 0.0) * limit
+    assert curve.force_n.max() == pytest.approx(pressed, rel=0.2)
+    # then held in tension (negative) while pulled apart
+    print(f"load {load} x plastic range: pressed {curve.force_n.max():.4g} N (expected "
+          f"{pressed:.4g}), pull-off {-curve.force_n.min():.4g} N (predicted {predicted:.4g})")
+    assert -curve.force_n.min() == pytest.approx(predicted, rel=0.2)
+    # and parted in the end
+    assert curve.overlap_m.iloc[-1] < 0 and curve.force_n.iloc[-1] == 0
+
+
+def column(folder, config, adhesion_ratio):
+    """The quick shear-box specimen of a strongly cohesive soil (8 x the quick starting plastic
+    depth, about the calibrated one), compacted and freed as an unconfined column."""
+    soil = {**config["liggghts_soil"], "adhesion_stiffness_ratio": adhesion_ratio}
+    write_json(folder / "micro.json", {"friction": 0.3, "strength_scale": 8.0})
+    render_liggghts_shear_box(folder / "micro.json", folder / "column.in", seed=config["seed"],
+                              particles=config["particles"], contact=config["contact"],
+                              liggghts_soil=soil, shear_box=config["shear_box"],
+                              fill=config["fill"], normal_stress=10000.0, test="column")
+    record = run_input("liggghts", folder / "column.in", outputs={},
+                       inputs={key: folder / name for key, name in (
+                           ("lower_file", "lower.stl"), ("upper_file", "upper.stl"),
+                           ("lid_file", "lid.stl"))},
+                       log_path=folder / "run.log", provenance_path=folder / "prov.json",
+                       seed=config["seed"], time_limit_s=300)
+    return record["reported"]
+
+
+def test_compacted_cohesive_soil_stands_as_a_column_the_same_soil_without_adhesion_cannot(tmp_path, quick):
+    cohesive = column(tmp_path / "cohesive", quick, quick["liggghts_soil"]["adhesion_stiffness_ratio"])
+    loose = column(tmp_path / "no_adhesion", quick, 1e-6)
+    assert cohesive["compacted"] == loose["compacted"] == 1
+    # half a second free under gravity: the cohesive block keeps its height and footprint
+    assert cohesive["height_after_m"] > 0.97 * cohesive["height_before_m"]
+    assert cohesive["outside_fraction"] < 0.05
+    # without adhesion the same specimen slumps out of its footprint
+    assert loose["height_after_m"] < 0.8 * loose["height_before_m"]
+    assert loose["outside_fraction"] > 0.3
+
+
 def test_liggghts_shear_box_gives_a_coulomb_strength(tmp_path, quick):
-    micro = initial_micro(quick["contact"])
+    micro = initial_micro(quick["liggghts_soil"])
     rows = {}
     for stress in quick["shear_box"]["normal_stresses_pa"]:
         record = liggghts_shear_run(tmp_path / f"s{stress:g}", quick, micro, stress)
@@ -218,7 +286,7 @@ def test_liggghts_shear_box_lid_consolidates_a_paper_size_specimen(tmp_path):
     # 23-39 mm) met the lid while falling and the lid shot through it to z = -2084 m.
     paper = load_config(ROOT / "config" / "paper.yaml")
     config = small(paper, shear_box={"max_shear_displacement": 0.01})
-    record = liggghts_shear_run(tmp_path, config, initial_micro(paper["contact"]), 20000.0)
+    record = liggghts_shear_run(tmp_path, config, initial_micro(paper["liggghts_soil"]), 20000.0)
     assert record["reported"]["consolidated"] == 1 and record["particles"] == 400
     curve = read_shear_curve(tmp_path / "out" / "shear.txt")
     assert curve.normal_stress_pa.median() == pytest.approx(20000.0, rel=0.3)
@@ -229,9 +297,9 @@ def test_liggghts_shear_box_lid_consolidates_a_paper_size_specimen(tmp_path):
 
 def test_liggghts_shear_box_that_cannot_consolidate_fails_clearly(tmp_path, quick):
     # one check interval (0.05 s) is far too short for the lid to bring the cloud to the stress
-    with pytest.raises(EngineError, match="lid did not reach the normal stress"):
+    with pytest.raises(EngineError, match="lid did not reach the (compaction|normal) stress"):
         liggghts_shear_run(tmp_path, small(quick, fill={"max_settle_time_s": 0.05}),
-                           initial_micro(quick["contact"]), 10000.0)
+                           initial_micro(quick["liggghts_soil"]), 10000.0)
     assert not (tmp_path / "out" / "shear.txt").exists()
 
 

@@ -30,7 +30,7 @@ LIGGGHTS_COMMANDS = {
 def soil(config):
     """The LIGGGHTS soil the calibration starts from."""
     return liggghts_material(config["contact"], config["liggghts_soil"],
-                             initial_micro(config["contact"]))
+                             initial_micro(config["liggghts_soil"]))
 
 
 def fill_deck(config):
@@ -106,14 +106,19 @@ def test_liggghts_shear_box_deck_matches_golden(quick):
     check_golden("shear_box_quick.in", liggghts_shear_box_deck(quick))
 
 
-def test_soil_model_carries_the_calibrated_cohesion_and_rolling_friction(quick):
+def test_soil_model_carries_the_calibrated_soil_between_soil_spheres_only(quick):
+    model = soil(quick)
     deck = pass_deck(quick)
-    assert "cohesion sjkr rolling_friction cdt" in deck
-    assert "cohesionEnergyDensity peratomtypepair 2 300000.0 0.0 0.0 0.0" in deck
-    assert "coefficientRollingFriction peratomtypepair 2 0.3 0.0 0.0 0.0" in deck
-    # the pass's tool has the tool friction; the shear box's walls none
-    assert "coefficientFriction peratomtypepair 2 0.3 0.6 0.6 0.6" in deck
-    assert "coefficientFriction peratomtypepair 2 0.3 0.0 0.0 0.0" in liggghts_shear_box_deck(quick)
+    assert "pair_style      gran model hooke/hysteresis tangential history rolling_friction cdt" in deck
+    depth = model["plasticity_depth"]
+    assert f"coefficientPlasticityDepth peratomtypepair 2 {depth!r} {depth!r} {depth!r} {depth!r}" in deck
+    # adhesion and rolling friction between soil spheres only; the tool's own friction
+    kn, ks = quick["contact"]["normal_stiffness_n_m"], quick["contact"]["shear_stiffness_n_m"]
+    adhesion = model["adhesion_stiffness_ratio"] * kn / ks
+    assert f"coefficientAdhesionStiffness peratomtypepair 2 {adhesion!r} 0.0 0.0 0.0" in deck
+    assert f"coefficientRollingFriction peratomtypepair 2 {model['rolling_friction']!r} 0.0 0.0 0.0" in deck
+    assert f"coefficientFriction peratomtypepair 2 {model['friction']!r} 0.6 0.6 0.6" in deck
+    assert f"coefficientFriction peratomtypepair 2 {model['friction']!r} 0.0 0.0 0.0" in liggghts_shear_box_deck(quick)
 
 
 def test_both_engines_shear_the_same_box(quick):

@@ -26,14 +26,27 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     text = result.stdout + result.stderr
     assert "results/paper/summary.json" in text
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
-    for pressure in paper["triaxial"]["confining_pressures_pa"]:
-        assert f"results/paper/calibration/yade/iter0/sigma3_pa~{pressure}/curve.csv" in text
-    for stress in paper["shear_box"]["normal_stresses_pa"]:
-        assert f"results/paper/calibration/liggghts/iter0/sigma_n_pa~{stress}/shear.txt" in text
+    # every stress on three specimens (packing seeds), in both engines
+    for seed in (1, 2, 3):
+        for pressure in paper["triaxial"]["confining_pressures_pa"]:
+            assert f"results/paper/calibration/yade/iter0/sigma3_pa~{pressure}/seed~{seed}/curve.csv" in text
+        for stress in paper["shear_box"]["normal_stresses_pa"]:
+            assert f"results/paper/calibration/liggghts/iter0/sigma_n_pa~{stress}/seed~{seed}/shear.txt" in text
+    runs = 3 * len(paper["triaxial"]["confining_pressures_pa"])
+    assert re.search(rf"^run_triaxial\s+{runs}$", text, re.M)
     # Figs. 12-14's grid (6 rake angles x 5 speeds at 20 cm) and Fig. 11's validation pass
     assert re.search(r"^run_pass\s+31$", text, re.M)
     assert "results/paper/passes/rake_deg~15/speed_m_s~3.6/depth_m~0.12/seed~1/force.txt" in text
     assert "results/paper/report.html" in text
+
+
+def test_table2_config_calibrates_to_table2_peaks_at_its_stresses(tmp_path):
+    result = snakemake("--dry-run", "--configfile", str(ROOT / "config" / "paper_table2.yaml"),
+                       "--directory", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    text = result.stdout + result.stderr
+    for pressure in (1000, 4000, 10000):
+        assert f"results/paper_table2/calibration/yade/iter0/sigma3_pa~{pressure}/seed~1/curve.csv" in text
 
 
 def test_replicates_multiply_the_beds_and_passes(tmp_path):
@@ -117,9 +130,15 @@ def test_quick_dag_end_to_end(quick_run):
     liggghts = json.loads((out / "calibration" / "liggghts" / "material.json").read_text())
     assert 1 <= liggghts["iterations"] <= 6 and liggghts["test"] == "shear_box"
     assert 15 < cal["liggghts_friction_angle_deg"] < 50 and -5e3 < cal["liggghts_cohesion_pa"] < 30e3
-    assert liggghts["liggghts"]["cohesion_energy_density_j_m3"] > 0
-    deck = next((out / "passes").rglob("pass.in")).read_text()
-    assert f"cohesionEnergyDensity peratomtypepair 2 {liggghts['liggghts']['cohesion_energy_density_j_m3']!r}" in deck
+    # both fits pool three specimens at each of the quick case's two stresses, with intervals
+    assert cal["specimens_per_fit"] == {"yade": 6, "liggghts": 6}
+    for engine in ("yade", "liggghts"):
+        assert 0 < cal[f"{engine}_cohesion_ci95_pa"] < 1e5
+        assert 0 < cal[f"{engine}_friction_angle_ci95_deg"] < 45
+    # the passes run the calibrated soil: its plasticity depth is in every pass deck
+    depth = liggghts["liggghts"]["plasticity_depth"]
+    for deck in (out / "passes").rglob("pass.in"):
+        assert f"coefficientPlasticityDepth peratomtypepair 2 {depth!r}" in deck.read_text()
     # Tool passes: every condition, draft positive and deeper is harder at each rake angle.
     passes = pd.DataFrame(summary["passes"])
     assert len(passes) == 4 and (passes.draft_mean_n > 0).all() and (passes.replicates == 1).all()

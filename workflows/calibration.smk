@@ -1,7 +1,8 @@
 # The calibration loop, one for both engines (wildcard engine: yade or liggghts). Iteration n
 # proposes micro-parameters, runs the engine's virtual test at each stress (parallel jobs),
 # fits the Coulomb line and decides whether to go on. YADE: triaxial tests on the bonded
-# packing; LIGGGHTS: direct shear box on the SJKR soil of the bin.
+# packing; LIGGGHTS: direct shear box on the bin's hysteresis soil. Each stress is tested on
+# calibration.specimens_per_stress packings (seeds), all in one Coulomb fit.
 from calibration.iteration import fit_iteration, write_history, write_next_micro
 from calibration.shear_box import render_liggghts_shear_box, tabulate_shear
 from calibration.triaxial import render_triaxial, tabulate_runs, write_run_summary
@@ -14,7 +15,7 @@ rule calibration_start:
     output:
         micro=f"{OUT}/calibration/{{engine}}/iter0/micro.json",
     params:
-        micro=initial_micro(CFG["contact"]),
+        micro=lambda wildcards: initial_micro(CFG[{"yade": "contact", "liggghts": "liggghts_soil"}[wildcards.engine]]),
     log:
         f"{OUT}/logs/calibration_start/{{engine}}.log",
     run:
@@ -41,17 +42,17 @@ rule render_triaxial:
     input:
         micro=f"{OUT}/calibration/yade/iter{{iteration}}/micro.json",
     output:
-        script=f"{OUT}/calibration/yade/iter{{iteration}}/{{pressure}}/triaxial.py",
-        context=f"{OUT}/calibration/yade/iter{{iteration}}/{{pressure}}/triaxial.py.context.json",
+        script=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/triaxial.py",
+        context=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/triaxial.py.context.json",
     params:
-        seed=CFG["seed"],
+        seed=lambda wildcards: SPECIMENS["yade"][wildcards.specimen]["seed"],
         particles=CFG["particles"],
         contact=CFG["contact"],
         bond=CFG["bond"],
         triaxial=CFG["triaxial"],
-        pressure=lambda wildcards: PRESSURES[wildcards.pressure],
+        pressure=lambda wildcards: SPECIMENS["yade"][wildcards.specimen]["stress"],
     log:
-        f"{OUT}/logs/render_triaxial/iter{{iteration}}/{{pressure}}.log",
+        f"{OUT}/logs/render_triaxial/iter{{iteration}}/{{specimen}}.log",
     run:
         render_triaxial(
             input.micro,
@@ -70,16 +71,16 @@ rule run_triaxial:
         script=rules.render_triaxial.output.script,
         context=rules.render_triaxial.output.context,
     output:
-        curve=f"{OUT}/calibration/yade/iter{{iteration}}/{{pressure}}/curve.csv",
-        spheres=f"{OUT}/calibration/yade/iter{{iteration}}/{{pressure}}/spheres.csv",
-        bonds=f"{OUT}/calibration/yade/iter{{iteration}}/{{pressure}}/bonds.csv",
-        provenance=f"{OUT}/calibration/yade/iter{{iteration}}/{{pressure}}/provenance.json",
+        curve=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/curve.csv",
+        spheres=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/spheres.csv",
+        bonds=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/bonds.csv",
+        provenance=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/provenance.json",
     params:
-        seed=CFG["seed"],
+        seed=lambda wildcards: SPECIMENS["yade"][wildcards.specimen]["seed"],
     log:
-        f"{OUT}/logs/run_triaxial/iter{{iteration}}/{{pressure}}.log",
+        f"{OUT}/logs/run_triaxial/iter{{iteration}}/{{specimen}}.log",
     benchmark:
-        f"{OUT}/benchmarks/run_triaxial/iter{{iteration}}/{{pressure}}.tsv"
+        f"{OUT}/benchmarks/run_triaxial/iter{{iteration}}/{{specimen}}.tsv"
     threads: CFG["engines"]["yade_threads"]
     resources:
         runtime=RUNTIME_MIN,
@@ -106,9 +107,9 @@ rule triaxial_run_summary:
         curve=rules.run_triaxial.output.curve,
         provenance=rules.run_triaxial.output.provenance,
     output:
-        summary=f"{OUT}/calibration/yade/iter{{iteration}}/{{pressure}}/summary.json",
+        summary=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/summary.json",
     log:
-        f"{OUT}/logs/triaxial_run_summary/iter{{iteration}}/{{pressure}}.log",
+        f"{OUT}/logs/triaxial_run_summary/iter{{iteration}}/{{specimen}}.log",
     run:
         write_run_summary(input.curve, input.provenance, output.summary)
 
@@ -128,19 +129,19 @@ rule render_liggghts_shear_box:
     input:
         micro=f"{OUT}/calibration/liggghts/iter{{iteration}}/micro.json",
     output:
-        deck=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{stress}}/shear_box.in",
-        context=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{stress}}/shear_box.in.context.json",
-        meshes=multiext(f"{OUT}/calibration/liggghts/iter{{iteration}}/{{stress}}/", "lower.stl", "upper.stl", "lid.stl"),
+        deck=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/shear_box.in",
+        context=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/shear_box.in.context.json",
+        meshes=multiext(f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/", "lower.stl", "upper.stl", "lid.stl"),
     params:
-        seed=CFG["seed"],
+        seed=lambda wildcards: SPECIMENS["liggghts"][wildcards.specimen]["seed"],
         particles=CFG["particles"],
         contact=CFG["contact"],
         liggghts_soil=CFG["liggghts_soil"],
         shear_box=CFG["shear_box"],
         fill=CFG["fill"],
-        stress=lambda wildcards: NORMAL_STRESSES[wildcards.stress],
+        stress=lambda wildcards: SPECIMENS["liggghts"][wildcards.specimen]["stress"],
     log:
-        f"{OUT}/logs/render_liggghts_shear_box/iter{{iteration}}/{{stress}}.log",
+        f"{OUT}/logs/render_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
     run:
         render_liggghts_shear_box(
             input.micro,
@@ -161,14 +162,14 @@ rule run_liggghts_shear_box:
         context=rules.render_liggghts_shear_box.output.context,
         meshes=rules.render_liggghts_shear_box.output.meshes,
     output:
-        curve=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{stress}}/shear.txt",
-        provenance=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{stress}}/provenance.json",
+        curve=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/shear.txt",
+        provenance=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/provenance.json",
     params:
-        seed=CFG["seed"],
+        seed=lambda wildcards: SPECIMENS["liggghts"][wildcards.specimen]["seed"],
     log:
-        f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{stress}}.log",
+        f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
     benchmark:
-        f"{OUT}/benchmarks/run_liggghts_shear_box/iter{{iteration}}/{{stress}}.tsv"
+        f"{OUT}/benchmarks/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.tsv"
     resources:
         runtime=RUNTIME_MIN,
         mem_mb=1000,
@@ -195,7 +196,7 @@ rule liggghts_shear_strength:
     log:
         f"{OUT}/logs/liggghts_shear_strength/iter{{iteration}}.log",
     run:
-        tabulate_shear({NORMAL_STRESSES[name]: input[name] for name in NORMAL_STRESSES}, output.table)
+        tabulate_shear([(SPECIMENS["liggghts"][name]["stress"], input[name]) for name in SPECIMENS["liggghts"]], output.table)
 
 
 checkpoint calibration_fit:

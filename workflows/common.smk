@@ -40,6 +40,15 @@ MATERIALS = {engine: f"{OUT}/calibration/{engine}/material.json" for engine in E
 # Runs are named by the parameter that makes them; the name maps back to the number.
 PRESSURES = {run_name(sigma3_pa=p): p for p in CFG["triaxial"]["confining_pressures_pa"]}
 NORMAL_STRESSES = {run_name(sigma_n_pa=s): s for s in CFG["shear_box"]["normal_stresses_pa"]}
+# Calibration specimens: every stress at each packing seed, sigma3_pa~P/seed~S (YADE
+# triaxial) or sigma_n_pa~S/seed~S (LIGGGHTS shear box); the figures show the first seed's.
+SPECIMEN_SEEDS = range(CFG["seed"], CFG["seed"] + CFG["calibration"]["specimens_per_stress"])
+SPECIMENS = {
+    engine: {f"{name}/{run_name(seed=seed)}": {"stress": stress, "seed": seed}
+             for name, stress in stresses.items() for seed in SPECIMEN_SEEDS}
+    for engine, stresses in (("yade", PRESSURES), ("liggghts", NORMAL_STRESSES))
+}
+FIRST_SPECIMEN = {name: f"{name}/{run_name(seed=CFG['seed'])}" for name in (*PRESSURES, *NORMAL_STRESSES)}
 
 
 FIGURES = {
@@ -113,6 +122,7 @@ SWEEP_SPEED_M_S = min(STUDY["speed_m_s"], key=lambda v: abs(v - STUDY.get("valid
 wildcard_constraints:
     pressure="|".join(PRESSURES),
     stress="|".join(NORMAL_STRESSES),
+    specimen="|".join(re.escape(name) for runs in SPECIMENS.values() for name in runs),
     iteration=r"\d+",
     engine="|".join(ENGINES),
     tool="|".join(re.escape(name) for name in TOOLS),
@@ -165,12 +175,12 @@ def iteration_dir(engine, n):
 
 
 def iteration_summaries(wildcards):
-    return [f"{iteration_dir('yade', wildcards.iteration)}/{p}/summary.json" for p in PRESSURES]
+    return [f"{iteration_dir('yade', wildcards.iteration)}/{name}/summary.json" for name in SPECIMENS["yade"]]
 
 
 def liggghts_shear_curves(wildcards):
     folder = iteration_dir("liggghts", wildcards.iteration)
-    return {name: f"{folder}/{name}/shear.txt" for name in NORMAL_STRESSES}
+    return {name: f"{folder}/{name}/shear.txt" for name in SPECIMENS["liggghts"]}
 
 
 def previous_fits(wildcards):
@@ -217,7 +227,7 @@ def shear_curves_by_stress():
 def chosen_curves(material_path):
     """Triaxial curves of the chosen calibration iteration, by confining pressure."""
     chosen = chosen_iteration_dir(material_path, YADE_CALIBRATION_DIR)
-    return {p: chosen / name / "curve.csv" for name, p in PRESSURES.items()}
+    return {p: chosen / FIRST_SPECIMEN[name] / "curve.csv" for name, p in PRESSURES.items()}
 
 
 def provenance_records(wildcards):
@@ -226,10 +236,10 @@ def provenance_records(wildcards):
     for name in BEDS:
         records[f"fill_bin {name}"] = f"{OUT}/soil_bin/{name}/fill/provenance.json"
         records[f"densify_bin {name}"] = f"{OUT}/soil_bin/{name}/corrected/provenance.json"
-    for engine, test, runs in (("yade", "triaxial", PRESSURES), ("liggghts", "shear box", NORMAL_STRESSES)):
+    for engine, test in (("yade", "triaxial"), ("liggghts", "shear box")):
         for fit in engine_fits(engine):
             folder = Path(fit).parent
-            for name in runs:
+            for name in SPECIMENS[engine]:
                 records[f"{engine} {test} {folder.name} {name}"] = str(folder / name / "provenance.json")
     for name in NORMAL_STRESSES:
         records[f"yade shear box {name}"] = f"{OUT}/shear_box/{name}/provenance.json"

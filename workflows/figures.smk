@@ -65,11 +65,11 @@ rule figure_specimen:
         ),
     params:
         # the highest confining pressure: the most bonds break there
-        pressure=list(PRESSURES)[-1],
+        specimen=FIRST_SPECIMEN[list(PRESSURES)[-1]],
     log:
         f"{OUT}/logs/figure_specimen.log",
     run:
-        chosen = chosen_iteration_dir(input.material, YADE_CALIBRATION_DIR) / params.pressure
+        chosen = chosen_iteration_dir(input.material, YADE_CALIBRATION_DIR) / params.specimen
         render_specimen(chosen / "spheres.csv", chosen / "bonds.csv", output[0])
 
 

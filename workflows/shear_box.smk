@@ -73,7 +73,7 @@ rule shear_box_fit:
         f"{OUT}/logs/shear_box_fit.log",
     run:
         tabulate_shear(
-            {NORMAL_STRESSES[name]: input[name] for name in NORMAL_STRESSES},
+            [(NORMAL_STRESSES[name], input[name]) for name in NORMAL_STRESSES],
             output.table,
             output.fit,
         )

@@ -13,6 +13,7 @@ rule render_fill:
     output:
         deck=f"{OUT}/soil_bin/{{soil}}/fill/fill.in",
         context=f"{OUT}/soil_bin/{{soil}}/fill/fill.in.context.json",
+        plate=f"{OUT}/soil_bin/{{soil}}/fill/plate.stl",
     params:
         seed=lambda wildcards: BEDS[wildcards.soil]["seed"],
         particles=CFG["particles"],
@@ -39,6 +40,7 @@ rule fill_bin:
     input:
         deck=rules.render_fill.output.deck,
         context=rules.render_fill.output.context,
+        plate=rules.render_fill.output.plate,
     output:
         particles=f"{OUT}/soil_bin/{{soil}}/fill/particles.txt",
         restart=f"{OUT}/soil_bin/{{soil}}/fill/settled.restart",
@@ -61,6 +63,7 @@ rule fill_bin:
             "liggghts",
             input.deck,
             outputs={"particles_file": output.particles, "restart_file": output.restart},
+            inputs={"plate_file": input.plate},
             log_path=log[0],
             provenance_path=output.provenance,
             seed=params.seed,
