@@ -2,7 +2,8 @@
 
 The bed height is what a ruler laid on the surface would read: the bin floor is cut into
 square columns one largest-particle diameter wide and the highest particle top in each column
-is averaged. The bulk density, packing fraction, porosity and void ratio are those of the
+is averaged. Working depths are measured from the mass-equivalent surface instead (the level
+where the solid-fraction profile falls to half its core value), which lies below the ruler. The bulk density, packing fraction, porosity and void ratio are those of the
 bed's core: the full bin area between one largest diameter above the floor and one below that
 surface, where neither the floor's ordering nor the rough surface counts (with 62 mm spheres
 the surface alone would lower a 0.8 m bed's average by several per cent). The whole bed's
@@ -61,6 +62,27 @@ def solid_fraction_profile(frame: pd.DataFrame, length: float, width: float,
     return pd.DataFrame({"z_m": 0.5 * (edges[:-1] + edges[1:]), "solid_fraction": fractions})
 
 
+def mass_surface_height(frame: pd.DataFrame, length: float, width: float, core_fraction: float,
+                        window: float, start: float) -> float:
+    """The bed's mass-equivalent surface: going up from ``start``, the level at which the
+    solid fraction of a horizontal slab ``window`` thick, centred there, falls to half the
+    core's (linear between evaluation levels a fiftieth of the window apart). For layers of
+    spheres one window apart this is where the solid they hold would end at the core's
+    packing; a ruler laid on the bed reads higher, by about a particle radius."""
+    top = float((frame.z + frame.radius).max())
+    levels = np.arange(start, top + window, window / 50.0)
+    fractions = np.array([
+        slab_volume(frame.z, frame.radius, z - window / 2, z + window / 2).sum()
+        / (length * width * window) for z in levels])
+    below = np.nonzero(fractions < 0.5 * core_fraction)[0]
+    if below.size == 0 or below[0] == 0:
+        raise DumpError(f"no surface above z = {start:.3g} m: the solid fraction never falls "
+                        "from above half the core's to below it")
+    i = below[0]
+    f0, f1 = fractions[i - 1], fractions[i]
+    return float(levels[i - 1] + (f0 - 0.5 * core_fraction) / (f0 - f1) * (levels[i] - levels[i - 1]))
+
+
 def packing_summary(frame: pd.DataFrame, length: float, width: float,
                     target_bulk_density: float) -> dict:
     """Particles, bed height, bulk density, packing fraction, porosity and void ratio."""
@@ -81,6 +103,9 @@ def packing_summary(frame: pd.DataFrame, length: float, width: float,
     return {
         "particles": int(len(frame)),
         "bed_height_m": height,
+        # where a working depth is measured from (the tool is placed below it)
+        "surface_height_m": mass_surface_height(frame, length, width, fraction, cell,
+                                                start=height - 2 * cell),
         "bulk_density_kg_m3": bulk,
         "target_bulk_density_kg_m3": target_bulk_density,
         "bulk_density_error": bulk / target_bulk_density - 1.0,

@@ -15,6 +15,18 @@ def performance_entry(provenance: dict) -> dict:
     return {key: provenance[key] for key in keys}
 
 
+def calibration_cost(provenance: dict) -> dict:
+    """Per calibrating engine: its virtual-test runs and their engine time (one core each)."""
+    cost = {}
+    for stage, record in provenance.items():
+        engine = stage.split()[0]
+        if stage.startswith(("yade triaxial", "liggghts shear box")):
+            entry = cost.setdefault(engine, {"runs": 0, "engine_time_s": 0.0})
+            entry["runs"] += 1
+            entry["engine_time_s"] += record["wall_time_s"]
+    return cost
+
+
 def build_summary(*, config_name: str, packing_path, yade_material_path, liggghts_material_path,
                   shear_fit_path, drafts_path, fit_path, measured_summary_path, swept_columns=(),
                   figure_paths: dict[str, str], provenance_paths: dict[str, str],
@@ -30,7 +42,7 @@ def build_summary(*, config_name: str, packing_path, yade_material_path, liggght
         "config": config_name,
         "soil_bin": {key: packing[key] for key in (
             "particles", "bulk_density_kg_m3", "target_bulk_density_kg_m3", "porosity",
-            "packing_fraction", "bed_height_m")},
+            "packing_fraction", "bed_height_m", "surface_height_m")},
         "calibration": {
             "target_cohesion_pa": material["target"]["cohesion_pa"],
             "target_friction_angle_deg": material["target"]["friction_angle_deg"],
@@ -66,6 +78,7 @@ def build_summary(*, config_name: str, packing_path, yade_material_path, liggght
         "figures": {name: os.path.relpath(path, summary_dir) for name, path in figure_paths.items()},
         "engines": {p["engine"]: p["engine_version"] for p in provenance.values()},
         "performance": {stage: performance_entry(p) for stage, p in provenance.items()},
+        "calibration_cost": calibration_cost(provenance),
     }
 
 

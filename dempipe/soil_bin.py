@@ -41,8 +41,9 @@ def render_densify(material_path, packing_path, out, *, particles: dict, contact
 
 def place_for_pass(mesh_path, packing_path, out_stl, *, bin_cfg: dict, depth: float,
                    gap: float) -> dict:
-    """The tool placed at ``depth`` below the settled bed's measured surface."""
-    surface = read_json(packing_path)["bed_height_m"]
+    """The tool placed at ``depth`` below the settled bed's mass-equivalent surface (where
+    the solid-fraction profile falls to half its core value: ``analysis.packing``)."""
+    surface = read_json(packing_path)["surface_height_m"]
     return place_tool(mesh_path, out_stl, bin_cfg=bin_cfg, soil_surface=surface, depth=depth,
                       gap=gap)
 

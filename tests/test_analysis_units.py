@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from analysis.dumps import parse_dumps
@@ -44,6 +45,19 @@ def test_lattice_packing_is_pi_over_six():
     assert summary["bed_packing_fraction"] == pytest.approx(math.pi / 6)
     assert summary["porosity"] == pytest.approx(1 - math.pi / 6)
     assert summary["bulk_density_kg_m3"] == pytest.approx(math.pi / 6)
+
+
+def test_mass_equivalent_surface_of_a_lattice_and_of_a_half_filled_top_layer():
+    frame = parse_dump(synthetic_lattice_dump())
+    # four touching layers: their solid would end at z = 4 at the core's packing
+    assert packing_summary(frame, 4.0, 4.0, 1.0)["surface_height_m"] == pytest.approx(4.0, abs=1e-3)
+    # Synthetic: a fifth layer on every other site (checkerboard) adds half a layer's height.
+    top = frame.iloc[:0].copy()
+    sites = [(a, b) for a, b in np.ndindex(4, 4) if (a + b) % 2 == 0]
+    for i, (a, b) in enumerate(sites):
+        top.loc[i] = [1000 + i, 1, 0.5 + a, 0.5 + b, 4.5, 0.5, 4 / 3 * math.pi * 0.125]
+    stacked = pd.concat([frame, top], ignore_index=True)
+    assert packing_summary(stacked, 4.0, 4.0, 1.0)["surface_height_m"] == pytest.approx(4.5, abs=1e-3)
 
 
 def test_bed_height_averages_column_tops():
@@ -112,3 +126,17 @@ def test_local_dump_with_several_snapshots():
     snapshots = parse_dumps(text, ("c_f[1]",))
     assert [step for step, _ in snapshots] == [0, 100]
     assert snapshots[1][1]["c_f[2]"].tolist() == [2, 4]
+
+
+def test_calibration_cost_counts_each_engines_virtual_tests_only():
+    from analysis.summary import calibration_cost
+    # synthetic provenance records: two triaxials, one LIGGGHTS shear box, the YADE check, a pass
+    records = {
+        "yade triaxial iter0 sigma3_pa~10000/seed~1": {"wall_time_s": 8.0},
+        "yade triaxial iter1 sigma3_pa~10000/seed~1": {"wall_time_s": 9.5},
+        "liggghts shear box iter0 sigma_n_pa~10000/seed~2": {"wall_time_s": 11.0},
+        "yade shear box sigma_n_pa~10000": {"wall_time_s": 30.0},
+        "pass rake_deg~10/speed_m_s~3/depth_m~0.08 seed~1": {"wall_time_s": 3.0},
+    }
+    assert calibration_cost(records) == {"yade": {"runs": 2, "engine_time_s": 17.5},
+                                         "liggghts": {"runs": 1, "engine_time_s": 11.0}}

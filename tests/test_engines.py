@@ -86,6 +86,9 @@ def test_bed_lies_inside_the_bin_and_below_its_insertion_height(settled_bed, qui
     assert (frame.z - frame.radius >= -1e-3).all()
     # The loose cloud (0.3 solid) collapses to about half its height.
     assert summary["bed_height_m"] < 0.7 * record["parameters"]["insert_zhi"]
+    # the mass-equivalent surface lies under the ruler laid on the rough top, by about a radius
+    r_max = quick["particles"]["radius_max_m"]
+    assert summary["bed_height_m"] - 2 * r_max < summary["surface_height_m"] < summary["bed_height_m"]
     profile = pd.read_csv(folder / "solid_fraction_profile.csv")
     assert list(profile.columns) == ["z_m", "solid_fraction"]
 
@@ -235,10 +238,10 @@ def test_two_soil_spheres_hold_the_pull_off_their_contact_parameters_predict(tmp
 
 
 def column(folder, config, adhesion_ratio):
-    """The quick shear-box specimen of a strongly cohesive soil (8 x the quick starting plastic
-    depth, about the calibrated one), compacted and freed as an unconfined column."""
+    """The quick shear-box specimen of the soil the calibration starts from (about the
+    target's c and phi), compacted and freed as an unconfined column."""
     soil = {**config["liggghts_soil"], "adhesion_stiffness_ratio": adhesion_ratio}
-    write_json(folder / "micro.json", {"friction": 0.3, "strength_scale": 8.0})
+    write_json(folder / "micro.json", initial_micro(config["liggghts_soil"]))
     render_liggghts_shear_box(folder / "micro.json", folder / "column.in", seed=config["seed"],
                               particles=config["particles"], contact=config["contact"],
                               liggghts_soil=soil, shear_box=config["shear_box"],
@@ -316,7 +319,7 @@ def passes(tmp_path_factory, quick, corrected_bed):
     for depth in quick["study"]["depth_m"]:
         run = folder / f"depth{depth:g}"
         placed = place_tool(folder / "sweep.stl", run / "tool.stl", bin_cfg=quick["bin"],
-                            soil_surface=packing["bed_height_m"], depth=depth, gap=gap)
+                            soil_surface=packing["surface_height_m"], depth=depth, gap=gap)
         travel = quick["bin"]["length_m"] - 2 * gap - placed["front_x_m"]
         render_input("liggghts/pass.in.j2", pass_context(
             quick["particles"], quick["contact"], read_json(soil.parent / "material.json")["liggghts"],

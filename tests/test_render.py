@@ -173,6 +173,18 @@ def test_unsafe_values_are_refused(value):
         render("liggghts/fill.in.j2", {"length": value})
 
 
+@pytest.mark.parametrize("value", [
+    "1.0\nrun 100", "a b", "x;y", "$(rm)", True, math.nan, math.inf, None, {"a": 1},
+])
+def test_the_finaliser_alone_refuses_what_a_full_context_would_print(value, quick):
+    # Every other name defined, so that only the finaliser stands between the value and the
+    # deck (with a name missing, StrictUndefined raises first and hides a bypassed finaliser).
+    context = fill_context(quick["seed"], quick["particles"], quick["contact"], soil(quick),
+                           quick["soil"], quick["bin"], quick["fill"])
+    with pytest.raises(RenderError, match="cannot be rendered|non-finite|boolean"):
+        render("liggghts/fill.in.j2", {**context, "length": value})
+
+
 def test_undefined_name_is_an_error():
     with pytest.raises(RenderError, match="undefined"):
         render("liggghts/fill.in.j2", {})
