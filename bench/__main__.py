@@ -215,13 +215,34 @@ def workflow_times(out: Path, with_paper: bool) -> dict:
     quick = ROOT / "config" / "quick.yaml"
     two = _dag(quick, out / "quick_cores2", 2)
     one = _dag(quick, out / "quick_cores1", 1)
+    quick_results = out / "quick_cores2" / "results" / "quick"
     result = {"quick_cores2_s": two, "quick_cores1_s": one, "speedup_cores2": one / two,
-              "quick_target_s": 300.0, "restart_reuse": restart_reuse(out / "quick_cores2" / "results" / "quick")}
+              "quick_target_s": QUICK_TARGET_S, "restart_reuse": restart_reuse(quick_results),
+              "calibration_cost": read_json(quick_results / "summary.json")["calibration_cost"]}
     if with_paper:
         paper = _dag(ROOT / "config" / "paper.yaml", out / "paper_cores2", 2)
-        result.update(paper_cores2_s=paper, paper_target_s=1800.0,
-                      paper_restart_reuse=restart_reuse(out / "paper_cores2" / "results" / "paper"))
+        paper_results = out / "paper_cores2" / "results" / "paper"
+        result.update(paper_cores2_s=paper, paper_target_s=PAPER_TARGET_S,
+                      paper_restart_reuse=restart_reuse(paper_results),
+                      paper_calibration_cost=read_json(paper_results / "summary.json")["calibration_cost"])
     return result
+
+
+# Targets with three specimens per stress in both calibrations (the soil issue's budget)
+QUICK_TARGET_S, PAPER_TARGET_S, PAPER_CALIBRATION_TARGET_S = 360.0, 4500.0, 2400.0
+
+
+def calibration_rows(case: str, cost: dict, target_s=None) -> list:
+    """Each calibration's virtual-test runs and their engine time; on 2 cores the two
+    calibrations share the cores, so half their summed engine time bounds their wall time."""
+    rows = [(f"{case} {engine} calibration: virtual-test runs, engine time on one core (s)",
+             f"{entry['runs']} runs, {entry['engine_time_s']:.0f} s", "reported", True)
+            for engine, entry in cost.items()]
+    if target_s is not None:
+        half = sum(entry["engine_time_s"] for entry in cost.values()) / 2
+        rows.append((f"{case} calibrations on 2 cores: half their engine time (s)", f"{half:.0f}",
+                     f"<= {target_s:.0f}", half <= target_s))
+    return rows
 
 
 def triaxial_rows(tri: dict) -> list:
@@ -247,19 +268,21 @@ def pass_rows(pas: dict) -> list:
 def workflow_rows(flow: dict) -> list:
     reuse = flow["restart_reuse"]
     rows = [
-        ("quick DAG, 2 cores: wall time (s)", f"{flow['quick_cores2_s']:.0f}", "<= 300",
-         flow["quick_cores2_s"] <= 300),
+        ("quick DAG, 2 cores: wall time (s)", f"{flow['quick_cores2_s']:.0f}",
+         f"<= {QUICK_TARGET_S:.0f}", flow["quick_cores2_s"] <= QUICK_TARGET_S),
         ("quick DAG: wall time 1 core / 2 cores", f"{flow['speedup_cores2']:.2f}", "> 1",
          flow["speedup_cores2"] > 1),
         (f"quick grid ({reuse['passes']} passes): engine time with one settled bed / a bed "
          "per pass", f"{reuse['one_bed_grid_s']:.0f} s / {reuse['bed_per_pass_grid_s']:.0f} s "
          f"(saves {100 * reuse['saving_fraction']:.0f} %)", "saves", reuse["saving_fraction"] > 0),
+        *calibration_rows("quick", flow["calibration_cost"]),
     ]
     if "paper_cores2_s" in flow:
         paper_reuse = flow["paper_restart_reuse"]
         rows += [
-            ("paper DAG, 2 cores: wall time (s)", f"{flow['paper_cores2_s']:.0f}", "<= 1800",
-             flow["paper_cores2_s"] <= 1800),
+            ("paper DAG, 2 cores: wall time (s)", f"{flow['paper_cores2_s']:.0f}",
+             f"<= {PAPER_TARGET_S:.0f}", flow["paper_cores2_s"] <= PAPER_TARGET_S),
+            *calibration_rows("paper", flow["paper_calibration_cost"], PAPER_CALIBRATION_TARGET_S),
             (f"paper grid ({paper_reuse['passes']} passes): engine time one bed / a bed per pass",
              f"{paper_reuse['one_bed_grid_s']:.0f} s / {paper_reuse['bed_per_pass_grid_s']:.0f} s "
              f"(saves {100 * paper_reuse['saving_fraction']:.0f} %)", "saves",
