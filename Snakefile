@@ -38,5 +38,5 @@ localrules:
 
 rule all:
     input:
-        final_outputs(),
+        PLAN.final_outputs(),
     default_target: True

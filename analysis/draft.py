@@ -38,9 +38,10 @@ import math
 import numpy as np
 import pandas as pd
 
-from dempipe.atomic import read_json, read_print_table, write_csv
+from dempipe.atomic import read_json, read_print_table, write_csv, write_json
 from dempipe.stats import t_975
 from dempipe.sweep import GRID
+from meshes.tool import metadata_path
 
 FORCE_COLUMNS = ("time_s", "tool_front_x_m", "fx_n", "fy_n", "fz_n")
 # fewer effective samples than this leave no interval worth printing
@@ -160,3 +161,15 @@ def tabulate_drafts(summary_paths, table_path, passes_path, swept=()) -> pd.Data
     table = pool_replicates(passes, swept)
     write_csv(table_path, table)
     return table
+
+
+def write_pass_draft(force_path, placed_stl, out_json, *, condition: dict,
+                     bin_length: float) -> dict:
+    """One pass's draft summary (``tool.json`` beside it): the condition, the tool's width and
+    the steady draft with its interval."""
+    placement = read_json(metadata_path(placed_stl))
+    summary = {**condition, "tool_width_m": placement["width_m"],
+               **summarise_draft(read_force_series(force_path), tool_length=placement["length_m"],
+                                 depth=condition["depth_m"], bin_length=bin_length)}
+    write_json(out_json, summary)
+    return summary

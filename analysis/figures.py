@@ -7,8 +7,8 @@ import numpy as np
 import meshio
 
 from analysis.draft import read_force_series
-from analysis.dumps import read_dumps
 from dempipe.atomic import pyplot, read_table, write_figure, write_screenshot
+from dempipe.dumps import read_dumps
 
 
 MEASURED_SERIES_COLUMNS = ("time_s", "draft_n")

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import base64
 import json
+from collections.abc import Mapping
 from pathlib import Path
 
 import jinja2
@@ -21,6 +22,7 @@ from analysis.summary import AGREEMENT_DEG, AGREEMENT_FRACTION
 from calibration.targets import moisture_table, soil_types
 from dempipe.atomic import read_json, write_text
 from dempipe.naming import readable_number
+from dempipe.plan import ENGINES, FIGURE, prefixed
 from dempipe.render import TEMPLATE_DIR
 
 # The page (templates/report/report.html.j2) escapes every string it is given; the pieces
@@ -124,14 +126,14 @@ def _effects_section(effects: dict) -> dict:
     return _section("Does rake matter? Effects on draft with their 95 % intervals", *parts)
 
 
-def build_report(*, summary_path, config_path, histories: dict, materials: dict, drafts_path,
-                 fit_path, effects_path, analytic_path, measured_path, measured_summary_path,
-                 figures: dict[str, tuple[str, str]], size_study_table_path=None) -> str:
-    """The page as a string. ``figures``: name -> (PNG path, caption)."""
-    summary = read_json(summary_path)
+def build_report(inputs: Mapping[str, str], *, config_path, captions: dict[str, str]) -> str:
+    """The page as a string. ``inputs`` are the report rule's named inputs
+    (``dempipe.plan.Plan.report_inputs``); ``captions``: figure name -> caption."""
+    summary = read_json(inputs["summary"])
     calibration = summary["calibration"]
-    fit = read_json(fit_path)
-    measured_summary = read_json(measured_summary_path)
+    fit = read_json(inputs["fit"])
+    measured_summary = read_json(inputs["measured_summary"])
+    size_study_table = inputs.get("size_study_table")
     strengths = pd.DataFrame([
         {"source": "target", "cohesion_pa": calibration["target_cohesion_pa"],
          "friction_angle_deg": calibration["target_friction_angle_deg"], "note": calibration["target_source"]},
@@ -141,7 +143,8 @@ def build_report(*, summary_path, config_path, histories: dict, materials: dict,
         {"source": "YADE shear box (check)", "cohesion_pa": calibration["shear_box_cohesion_pa"],
          "friction_angle_deg": calibration["shear_box_friction_angle_deg"], "note": "calibrated YADE material"},
     ])
-    figure_html = [_figure(name, Path(path), caption) for name, (path, caption) in figures.items()]
+    figure_html = [_figure(name, Path(path), captions[name])
+                   for name, path in prefixed(inputs, FIGURE).items()]
     if fit["fitted"]:
         fit_parts = [_table(pd.DataFrame([{"term": t, "coefficient": c,
                                            "ci95_low": fit["coefficient_ci95"][t][0],
@@ -158,7 +161,7 @@ def build_report(*, summary_path, config_path, histories: dict, materials: dict,
                     f"p = {test['p_value']:.3g}."))
     else:
         fit_parts = [_note(f"No quadratic fit at {fit['depth_m']:g} m: {fit['reason']}.")]
-    measured = pd.read_csv(measured_path)
+    measured = pd.read_csv(inputs["measured"])
     measured_html = (_table(measured) if measured_summary["supplied"] else
                      _note(measured_summary["note"] + ": the DEM is shown without measured drafts."))
     performance = pd.DataFrame([{"stage": stage, **entry} for stage, entry in summary["performance"].items()])
@@ -167,24 +170,25 @@ def build_report(*, summary_path, config_path, histories: dict, materials: dict,
                  _table(pd.DataFrame(calibration["test_agreement"])),
                  _note(AGREEMENT_NOTE)),
         _section("Figures", *figure_html),
-        *([_size_study(summary["size_study"], size_study_table_path)] if size_study_table_path else []),
+        *([_size_study(summary["size_study"], size_study_table)] if size_study_table else []),
         _section("Table 1: soil moisture (paper's samples)", _table(moisture_table())),
-        *[_section(f"Table 2: calibration history, {engine}", _table(pd.read_csv(path)))
-          for engine, path in histories.items()],
-        _section("Table 3: model parameters", _table(_parameters({e: read_json(p) for e, p in materials.items()}))),
+        *[_section(f"Table 2: calibration history, {engine}",
+                   _table(pd.read_csv(inputs[f"history_{engine}"]))) for engine in ENGINES],
+        _section("Table 3: model parameters",
+                 _table(_parameters({e: read_json(inputs[f"material_{e}"]) for e in ENGINES}))),
         _section("Table 4: soil key", _table(soil_types().reset_index())),
         _section("Soil bin", _table(pd.DataFrame([summary["soil_bin"]]))),
-        _section("Draft grid", _table(pd.read_csv(drafts_path))),
+        _section("Draft grid", _table(pd.read_csv(inputs["drafts"]))),
         _section("Quadratic fit of draft over speed and rake", *fit_parts),
-        _effects_section(read_json(effects_path)),
+        _effects_section(read_json(inputs["effects"])),
         _section("Analytical models beside the DEM",
                  _note("The sweep is a buried wide blade (the wings) on a narrow tine (the shank): "
                        "Godwin's tine plus wings is the model made for it; the Reece and "
                        "McKyes-Ali wedges are for blades that reach the surface. Each model is "
                        "fed the target's strength and the bin soil's own (the LIGGGHTS "
                        "calibration's c and phi)."),
-                 _table(analytic_gaps(pd.read_csv(analytic_path))),
-                 _table(pd.read_csv(analytic_path))),
+                 _table(analytic_gaps(pd.read_csv(inputs["analytic"]))),
+                 _table(pd.read_csv(inputs["analytic"]))),
         _section("Measured soil-bin draft", measured_html),
         _section("Provenance: engines, seeds, run times",
                  _table(pd.DataFrame([{"engine": k, "version": v} for k, v in summary["engines"].items()])),
@@ -195,5 +199,5 @@ def build_report(*, summary_path, config_path, histories: dict, materials: dict,
     return PAGE.get_template("report.html.j2").render(config=summary["config"], sections=sections)
 
 
-def write_report(out, **kwargs) -> None:
-    write_text(out, build_report(**kwargs))
+def write_report(out, inputs: Mapping[str, str], **kwargs) -> None:
+    write_text(out, build_report(inputs, **kwargs))

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping
 
 import pandas as pd
+
 from dempipe.atomic import read_json, write_json
+from dempipe.plan import FIGURE, PROVENANCE, prefixed
 from dempipe.sweep import GRID
 
 
@@ -46,18 +49,17 @@ def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict) -> list[d
     return rows
 
 
-def build_summary(*, config_name: str, packing_path, yade_material_path, liggghts_material_path,
-                  shear_fit_path, drafts_path, fit_path, effects_path, measured_summary_path,
-                  swept_columns=(),
-                  figure_paths: dict[str, str], provenance_paths: dict[str, str],
-                  summary_dir, size_study_path=None) -> dict:
-    """Collect the tables of one run into one dict; figure paths relative to ``summary_dir``;
-    each pass entry carries the swept parameters' columns (``swept_columns``) too."""
-    packing = read_json(packing_path)
-    material = read_json(yade_material_path)
-    liggghts = read_json(liggghts_material_path)
-    shear = read_json(shear_fit_path)
-    provenance = {stage: read_json(path) for stage, path in provenance_paths.items()}
+def build_summary(inputs: Mapping[str, str], *, config_name: str, swept_columns=(),
+                  summary_dir) -> dict:
+    """Collect the tables of one run into one dict. ``inputs`` are the summary rule's named
+    inputs (``dempipe.plan.Plan.summary_inputs``); figure paths are made relative to
+    ``summary_dir``; each pass entry carries the swept parameters' columns too."""
+    packing = read_json(inputs["packing"])
+    material = read_json(inputs["yade_material"])
+    liggghts = read_json(inputs["liggghts_material"])
+    shear = read_json(inputs["shear_fit"])
+    provenance = {stage: read_json(path) for stage, path in prefixed(inputs, PROVENANCE).items()}
+    size_study = inputs.get("size_study_summary")
     return {
         "config": config_name,
         "soil_bin": {key: packing[key] for key in (
@@ -90,24 +92,26 @@ def build_summary(*, config_name: str, packing_path, yade_material_path, liggght
             "shear_box_friction_angle_deg": shear["friction_angle_deg"],
             "test_agreement": virtual_test_agreement(material, liggghts, shear),
         },
-        "passes": pd.read_csv(drafts_path)[[
+        "passes": pd.read_csv(inputs["drafts"])[[
             *GRID, *swept_columns, "draft_mean_n", "draft_ci95_n",
             "vertical_mean_n", "replicates"]].to_dict(orient="records"),
         # the quadratic response surface of draft (Fig. 14) and whether measurements came
-        "draft_fit": read_json(fit_path),
+        "draft_fit": read_json(inputs["fit"]),
         # draft at the largest minus the smallest rake (speed), paired on the same beds
-        **read_json(effects_path),
-        "measurements": read_json(measured_summary_path),
-        "figures": {name: os.path.relpath(path, summary_dir) for name, path in figure_paths.items()},
+        **read_json(inputs["effects"]),
+        "measurements": read_json(inputs["measured_summary"]),
+        "figures": {name: os.path.relpath(path, summary_dir)
+                    for name, path in prefixed(inputs, FIGURE).items()},
         "engines": {p["engine"]: p["engine_version"] for p in provenance.values()},
         "performance": {stage: performance_entry(p) for stage, p in provenance.items()},
         "calibration_cost": calibration_cost(provenance),
         # representative specimens (config size_study), when the study ran
-        "size_study": read_json(size_study_path) if size_study_path else None,
+        "size_study": read_json(size_study) if size_study else None,
     }
 
 
-def write_summary(summary_path, **kwargs) -> dict:
-    summary = build_summary(summary_dir=os.path.dirname(os.path.abspath(summary_path)), **kwargs)
+def write_summary(summary_path, inputs: Mapping[str, str], **kwargs) -> dict:
+    summary = build_summary(inputs, summary_dir=os.path.dirname(os.path.abspath(summary_path)),
+                            **kwargs)
     write_json(summary_path, summary)
     return summary

@@ -20,16 +20,19 @@ import time
 from pathlib import Path
 
 from analysis.draft import read_force_series, summarise_draft
+from calibration.materials import initial_micro, yade_material
+from calibration.triaxial import triaxial_context
 from dempipe.atomic import read_json, write_json, write_text
 from dempipe.config import load_config
-from dempipe.contexts import initial_micro, liggghts_material, triaxial_context, yade_material
+from dempipe.geometry import SweepGeometry
 from dempipe.render import render
 from dempipe.runner import engine_environment
-from dempipe.soil_bin import place_for_pass, render_pass, settle_bed, write_soil_material
+from dempipe.soil_model import liggghts_material
 from dempipe.stage import read_context, render_input, run_input
 from dempipe.sweep import study_conditions
-from meshes.sweep import SweepGeometry
 from meshes.tool import make_sweep, metadata_path
+from soil_bin.bed import settle_bed, write_soil_material
+from soil_bin.passes import place_for_pass, render_pass
 
 ROOT = Path(__file__).resolve().parent.parent
 HANDWRITTEN = re.compile(r"HANDWRITTEN particles (\d+) steps (\d+) consolidation (\d+)")

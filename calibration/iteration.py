@@ -13,11 +13,12 @@ from pathlib import Path
 import pandas as pd
 
 from calibration.loop import Settings, best, converged, interval_within_tolerance, propose
+from calibration.materials import yade_material
 from calibration.mohr import fit_envelope
 from calibration.shear_box import fit_shear
 from dempipe.atomic import read_json, write_csv, write_json, write_text
-from dempipe.contexts import liggghts_material, yade_material
 from dempipe.naming import readable_number
+from dempipe.soil_model import liggghts_material
 
 # engine -> its virtual test, and the columns of a peak: (the stress applied, the peak)
 VIRTUAL_TESTS = {"yade": "triaxial", "liggghts": "shear_box"}

@@ -1,26 +1,130 @@
 """Direct shear box runs in both engines: render, summarise, Coulomb fit.
 
 The YADE box checks the calibrated bonded material; the LIGGGHTS box is the virtual test of
-the LIGGGHTS soil calibration. Both use the box of ``dempipe.contexts.shear_box_geometry``.
+the LIGGGHTS soil calibration. Both use the box of ``shear_box_geometry``.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from calibration.materials import specimen, yade_material
 from calibration.mohr import fit_coulomb
+from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, read_table, write_csv, write_json
-from dempipe.contexts import (liggghts_material, liggghts_shear_box_context, shear_box_context,
-                              yade_material)
+from dempipe.soil_model import liggghts_material, liggghts_seeds, soil_model_context, timestep
 from dempipe.stage import render_input
 from meshes.surface import grid_quad, write_stl
 
 SHEAR_COLUMNS = ("shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_displacement_m")
 YADE_COLUMNS = SHEAR_COLUMNS + ("intact_bonds",)
 LIGGGHTS_COLUMNS = SHEAR_COLUMNS + ("contacts",)
+
+
+def shear_box_context(seed: int, particles: dict, material: dict, shear_box: dict,
+                      triaxial: dict, normal_stress_pa: float) -> dict:
+    """Context of ``yade/shear_box.py.j2``; specimen preparation follows the triaxial test's."""
+    return {
+        **material,
+        **specimen(seed, particles, shear_box["specimen_particles"]),
+        **shear_box_geometry(particles, shear_box["specimen_particles"]),
+        "normal_stress": normal_stress_pa,
+        "shear_velocity": shear_box["shear_velocity_m_s"],
+        "max_displacement_fraction": shear_box["max_shear_displacement"],
+        "consolidation_friction": triaxial["consolidation_friction"],
+        "timestep_safety": triaxial["timestep_safety"],
+        "record_every": 200,
+        "max_consolidation_steps": 400000,
+        "curve_file": "shear.csv",
+    }
+
+
+def shear_box_geometry(particles: dict, count: int) -> dict:
+    """The shear box both engines use: its side holds the consolidated specimen (about 0.58
+    solid) 0.6 sides high; the shear plane is at half that height. The loose cloud it starts
+    from fills a quarter of its column."""
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    solid = sum(n * 4.0 / 3.0 * math.pi * r**3
+                for r, n in zip(radii, contact.class_counts(radii, count)))
+    side = (solid / (0.58 * 0.6)) ** (1.0 / 3.0)
+    return {"side": side, "plane": 0.3 * side, "cloud_height": solid / (0.25 * side**2)}
+
+
+def _servo_ratio(normal_stress: float, particles: dict, stiffness: float, dt: float) -> float:
+    """LIGGGHTS's servo ratio for a 0.002 s response (see liggghts_shear_box_context)."""
+    # force / stiffness = sigma * side^2 / (k * side^2 / d_max^2), independent of the side
+    compliance = normal_stress * (2 * particles["radius_max_m"]) ** 2 / stiffness
+    # Not slower than 0.1 m/s: a lid set down from the compaction stress to 1 kPa crept at
+    # under a mm/s onto the rebounded specimen and did not reach its stress in 2 s.
+    fast_speed = max(10.0 * compliance / 0.002, 0.1)
+    return fast_speed * dt / particles["radius_min_m"]
+
+
+COLUMN_STAND_TIME_S = 0.5  # twice the free-fall time over a quick specimen's height
+
+
+def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, model: dict,
+                               shear_box: dict, fill: dict, normal_stress_pa: float) -> dict:
+    """Context of ``liggghts/shear_box.in.j2`` (box meshes: calibration.shear_box.box_meshes)."""
+    dt = timestep(particles, contact_cfg, fill)
+    box = shear_box_geometry(particles, shear_box["specimen_particles"])
+    side, r_max = box["side"], particles["radius_max_m"]
+    travel = shear_box["max_shear_displacement"] * side
+    shear_steps = max(1, round(travel / shear_box["shear_velocity_m_s"] / dt))
+    radii = contact.radius_classes(particles["radius_min_m"], r_max, particles["size_classes"])
+    lid_z = box["cloud_height"] + 1.01 * r_max
+    return {
+        **soil_model_context(particles, contact_cfg, model, dt, wall_friction=0.0),
+        **box,
+        "box_xlo": -0.1 * side, "box_xhi": (1.2 + shear_box["max_shear_displacement"]) * side,
+        "box_ylo": -0.1 * side, "box_yhi": 1.1 * side,
+        "box_zlo": -0.1 * side, "box_zhi": lid_z + 0.2 * side,
+        "frame_top": lid_z + 0.1 * side,
+        "lid_x": 0.5 * side, "lid_y": 0.5 * side, "lid_z": lid_z,
+        "lid_x_span": (-0.05 * side, (1.05 + shear_box["max_shear_displacement"]) * side),
+        "normal_force": normal_stress_pa * side**2,
+        "lid_target": -normal_stress_pa * side**2,
+        # a test above the compaction stress compacts the specimen itself
+        "compact": int(model["compaction_stress_pa"] > normal_stress_pa),
+        "compaction_force": model["compaction_stress_pa"] * side**2,
+        "compaction_target": -model["compaction_stress_pa"] * side**2,
+        # The servo: the lid may cross the box side in a second before it touches; in contact
+        # its speed near the target, a tenth of ratio * r_min / dt per unit relative error,
+        # closes the error in about 0.002 s on a bed as stiff as one contact per particle under
+        # the lid (stiffness kn * (side / d_max)^2), many contact durations.
+        "lid_max_speed": side,
+        "lid_ratio": _servo_ratio(normal_stress_pa, particles, contact_cfg["normal_stiffness_n_m"], dt),
+        # compaction loads the contacts along their plastic (Ks) branch
+        "compaction_ratio": _servo_ratio(model["compaction_stress_pa"], particles,
+                                         contact_cfg["shear_stiffness_n_m"], dt),
+        "class_radii": radii,
+        "mass_fraction": 1.0 / len(radii),
+        "density": particles["density_kg_m3"],
+        "particles": shear_box["specimen_particles"],
+        "seeds": liggghts_seeds(seed, len(radii) + 2),
+        "cloud_lo": 1e-3 * side,
+        "cloud_hi_xy": side * (1 - 1e-3),
+        "cloud_hi_z": box["cloud_height"],
+        "deposition_steps": round(2 * math.sqrt(2 * box["cloud_height"] / 9.81) / dt),
+        "ke_threshold": fill["settle_kinetic_energy_j"],
+        "steps_per_check": max(1, round(fill["check_interval_s"] / dt)),
+        "max_checks": max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"])),
+        "shear_velocity": shear_box["shear_velocity_m_s"],
+        "shear_steps": shear_steps,
+        # the unconfined column (liggghts/column.in.j2) stands this long under gravity
+        "stand_steps": round(COLUMN_STAND_TIME_S / dt),
+        "record_every": max(1, shear_steps // 200),
+        "mesh_size": 2 * particles["radius_min_m"],
+        "lower_file": "lower.stl",
+        "upper_file": "upper.stl",
+        "lid_file": "lid.stl",
+        "curve_file": "shear.txt",
+    }
 
 
 def render_shear_box(micro: dict, out, *, seed: int, particles: dict, contact: dict,

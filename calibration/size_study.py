@@ -17,49 +17,20 @@ import math
 import pandas as pd
 
 from calibration.iteration import fit_strength
-from calibration.shear_box import shear_strength_table
+from calibration.shear_box import shear_box_geometry, shear_strength_table
 from calibration.triaxial import runs_table
 from dempipe.atomic import read_json, write_csv, write_json
-from dempipe.contexts import shear_box_geometry
-from dempipe.naming import run_name
+from dempipe.plan import TESTS
 
-# test -> (engine, config section, its stresses' key, the stress's run-name key, fit kind)
-TESTS = {
-    "yade_triaxial": ("yade", "triaxial", "confining_pressures_pa", "sigma3_pa", "triaxial"),
-    "yade_shear_box": ("yade", "shear_box", "normal_stresses_pa", "sigma_n_pa", "shear_box"),
-    "liggghts_shear_box": ("liggghts", "shear_box", "normal_stresses_pa", "sigma_n_pa",
-                           "shear_box"),
-}
 TABLE_COLUMNS = ("test", "particles", "particle_factor", "box_side_largest_diameters", "points",
                  "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",
                  "friction_angle_ci95_deg")
 
 
-def particle_counts(config: dict, test: str) -> list[int]:
-    """The specimen sizes a test is run at (empty without a size_study section)."""
-    own = config[TESTS[test][1]]["specimen_particles"]
-    return [round(f * own) for f in config.get("size_study", {}).get("particle_factors", [])]
-
-
-def specimens(config: dict, test: str, particles: int | None = None) -> dict[str, dict]:
-    """Specimen name -> its stress, seed and particle count. Names are the calibration's,
-    stress/seed (``sigma3_pa~1000/seed~1``), under ``particles~N/`` unless N is the config's
-    own count, so the config's size shares its runs with the calibration's iteration 0."""
-    _, section, stresses, stress_key, _ = TESTS[test]
-    own = config[section]["specimen_particles"]
-    particles = own if particles is None else particles
-    prefix = "" if particles == own else run_name(particles=particles) + "/"
-    first = config["seed"]
-    seeds = range(first, first + config["calibration"]["specimens_per_stress"])
-    return {f"{prefix}{run_name(**{stress_key: stress})}/{run_name(seed=seed)}":
-            {"stress": stress, "seed": seed, "particles": particles}
-            for stress in config[section][stresses] for seed in seeds}
-
-
 def strength_table(test: str, runs: list[tuple[float, str]]) -> pd.DataFrame:
     """The peaks of one test and size: ``runs`` are (stress, file) pairs, the file a triaxial
     run's summary.json or a shear curve."""
-    if TESTS[test][4] == "triaxial":
+    if TESTS[test][1] == "triaxial":
         return runs_table([path for _, path in runs])
     return shear_strength_table(runs)
 
@@ -73,7 +44,7 @@ def write_size_fit(test: str, runs: list[tuple[float, str]], table_path, fit_pat
     fit = {"test": test, "particles": particles, "particle_factor": particle_factor,
            # the triaxial specimen is a cube of the same solid at about the same porosity
            "box_side_largest_diameters": side / (2 * particle_dict["radius_max_m"]),
-           **fit_strength(table, TESTS[test][4]).as_dict()}
+           **fit_strength(table, TESTS[test][1]).as_dict()}
     write_json(fit_path, fit)
     return fit
 

@@ -4,12 +4,33 @@ from __future__ import annotations
 
 import pandas as pd
 
+from calibration.materials import specimen, yade_material
 from dempipe.atomic import read_json, read_table, write_csv, write_json
-from dempipe.contexts import triaxial_context, yade_material
 from dempipe.stage import render_input
 
 CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
                  "porosity", "intact_bonds", "unbalanced_force")
+
+
+def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
+                     confining_pressure_pa: float) -> dict:
+    """Context of ``yade/triaxial.py.j2``: consolidation at sigma3, bonding, axial loading."""
+    return {
+        **material,
+        **specimen(seed, particles, triaxial["specimen_particles"]),
+        "sigma3": confining_pressure_pa,
+        "strain_rate": triaxial["strain_rate_1_s"],
+        "max_strain": triaxial["max_axial_strain"],
+        "timestep_safety": triaxial["timestep_safety"],
+        "consolidation_friction": triaxial["consolidation_friction"],
+        "record_every": 200,
+        "max_consolidation_steps": 400000,
+        "curve_file": "curve.csv",
+        "spheres_file": "spheres.csv",
+        "bonds_file": "bonds.csv",
+    }
+
+
 
 
 def read_curve(path) -> pd.DataFrame:

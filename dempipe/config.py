@@ -18,8 +18,8 @@ from typing import Any
 import jsonschema
 import yaml
 
+from dempipe.geometry import GeometryError, SweepGeometry
 from dempipe.sweep import TOOL_PREFIX, label, with_values
-from meshes.sweep import GeometryError, SweepGeometry
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 SCHEMA_PATH = REPOSITORY / "config" / "schema.yaml"

@@ -12,8 +12,8 @@ import dataclasses
 import json
 import sys
 
+from dempipe.geometry import GeometryError, SweepGeometry
 from meshes.surface import MeshError
-from meshes.sweep import GeometryError, SweepGeometry
 from meshes.tool import import_tool, make_sweep
 
 DEFAULT_ELEMENT_SIZE_M = 0.02344  # the paper's smallest particle radius

@@ -8,11 +8,12 @@ from pathlib import Path
 import numpy as np
 
 from dempipe.atomic import write_json
+from dempipe.geometry import SweepGeometry
 from meshes.checks import check_placement, check_surface, orient_outward
 from meshes.measure import frontal_area, rake_angle_deg, working_width
 from meshes.surface import (MeshError, gmsh_session, mesh_current_model, place, read_surface,
                             transform, write_stl)
-from meshes.sweep import SweepGeometry, build_occ
+from meshes.sweep import build_occ
 
 MAX_TRIANGLES = 50000
 

@@ -48,3 +48,12 @@ if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.lock-sha256 2>/dev/null)" != "$l
     2> >(grep -v "^WARNING: Location 'file:" >&2)
   echo "$lock_hash" > .venv/.lock-sha256
 fi
+
+# The project itself, in editable mode: every job and test imports the work tree's packages.
+project_hash=$(sha256sum pyproject.toml | cut -d' ' -f1)
+if [ "$(cat .venv/.project-sha256 2>/dev/null)" != "$project_hash" ]; then
+  echo "setup: installing the project into .venv (editable)"
+  .venv/bin/pip install -q --disable-pip-version-check --no-deps -e . \
+    2> >(grep -v "^WARNING: Location 'file:" >&2)
+  echo "$project_hash" > .venv/.project-sha256
+fi

@@ -12,10 +12,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.dumps import parse_dumps
-from analysis.packing import DumpError, bed_height, packing_summary, parse_dump, slab_volume
 from dempipe import contact
+from dempipe.dumps import parse_dumps
 from dempipe.naming import format_value, run_name
+from soil_bin.packing import DumpError, bed_height, packing_summary, parse_dump, slab_volume
 
 
 def test_slab_volume_exact_for_whole_half_and_outside():

@@ -9,23 +9,22 @@ import pandas as pd
 import pytest
 
 from analysis.draft import read_force_series, summarise_draft
-from analysis.packing import read_dump
+from calibration.materials import initial_micro, yade_material
 from calibration.mohr import fit_envelope
 from calibration.shear_box import (fit_shear, read_shear_curve, render_liggghts_shear_box,
-                                   summarise_shear)
-from calibration.triaxial import read_curve, summarise_curve
+                                   shear_box_context, summarise_shear)
+from calibration.triaxial import read_curve, summarise_curve, triaxial_context
 from dempipe import contact
-from dempipe.atomic import read_print_table
-from dempipe.contexts import (initial_micro, liggghts_material, pass_context, pull_off_context,
-                              shear_box_context, triaxial_context,
-                              yade_material)
-from dempipe.soil_bin import settle_bed, write_soil_material
-from dempipe.atomic import read_json, write_json
+from dempipe.atomic import read_json, read_print_table, write_json
 from dempipe.config import load_config
+from dempipe.geometry import SweepGeometry
 from dempipe.runner import EngineError
+from dempipe.soil_model import liggghts_material, pull_off_context
 from dempipe.stage import render_input, run_input
-from meshes.sweep import SweepGeometry
 from meshes.tool import make_sweep, place_tool
+from soil_bin.bed import settle_bed, write_soil_material
+from soil_bin.contexts import pass_context
+from soil_bin.packing import read_dump
 from tests.conftest import ROOT
 
 pytestmark = pytest.mark.engine

@@ -13,10 +13,10 @@ import meshio
 import numpy as np
 import pytest
 
+from dempipe.geometry import GeometryError, SweepGeometry
 from meshes.checks import check_placement, check_surface, edge_report, orient_outward
 from meshes.measure import frontal_area
 from meshes.surface import MeshError, gmsh_session, place, read_surface
-from meshes.sweep import GeometryError, SweepGeometry
 from meshes.tool import import_tool, make_sweep
 from tests.conftest import ROOT
 

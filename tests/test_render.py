@@ -8,11 +8,13 @@ import re
 
 import pytest
 
-from dempipe.contexts import (corrected_density, densify_context, fill_context, initial_micro,
-                              liggghts_material, liggghts_seeds, liggghts_shear_box_context,
-                              pass_context, shear_box_context, shear_box_geometry,
-                              triaxial_context, yade_material)
+from calibration.materials import initial_micro, yade_material
+from calibration.shear_box import (liggghts_shear_box_context, shear_box_context,
+                                   shear_box_geometry)
+from calibration.triaxial import triaxial_context
 from dempipe.render import RenderError, render, render_to
+from dempipe.soil_model import liggghts_material, liggghts_seeds
+from soil_bin.contexts import corrected_density, densify_context, fill_context, pass_context
 from tests.conftest import ROOT
 
 GOLDEN = ROOT / "tests" / "golden"

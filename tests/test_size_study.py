@@ -8,7 +8,8 @@ import pandas as pd
 import pytest
 
 from calibration.loop import Settings
-from calibration.size_study import particle_counts, specimens, verdicts, write_size_study
+from calibration.size_study import verdicts, write_size_study
+from dempipe.plan import particle_counts, specimens
 from dempipe.atomic import read_json, write_json
 from dempipe.config import load_config
 from tests.conftest import ROOT

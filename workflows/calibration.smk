@@ -4,10 +4,10 @@
 # packing; LIGGGHTS: direct shear box on the bin's hysteresis soil. Each stress is tested on
 # calibration.specimens_per_stress packings (seeds), all in one Coulomb fit.
 from calibration.iteration import fit_iteration, write_history, write_next_micro
+from calibration.materials import initial_micro
 from calibration.shear_box import render_liggghts_shear_box, tabulate_shear
 from calibration.triaxial import render_triaxial, tabulate_runs, write_run_summary
 from dempipe.atomic import write_json
-from dempipe.contexts import initial_micro
 from dempipe.stage import run_input
 
 
@@ -45,12 +45,12 @@ rule render_triaxial:
         script=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/triaxial.py",
         context=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/triaxial.py.context.json",
     params:
-        seed=lambda wildcards: SPECIMEN_INFO["yade"][wildcards.specimen]["seed"],
+        seed=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["seed"],
         particles=CFG["particles"],
         contact=CFG["contact"],
         bond=CFG["bond"],
-        triaxial=lambda wildcards: sized(CFG["triaxial"], SPECIMEN_INFO["yade"][wildcards.specimen]),
-        pressure=lambda wildcards: SPECIMEN_INFO["yade"][wildcards.specimen]["stress"],
+        triaxial=lambda wildcards: sized(CFG["triaxial"], PLAN.specimen_info["yade"][wildcards.specimen]),
+        pressure=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["stress"],
     log:
         f"{OUT}/logs/render_triaxial/iter{{iteration}}/{{specimen}}.log",
     run:
@@ -79,7 +79,7 @@ rule run_triaxial:
         bonds=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/bonds.csv",
         provenance=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/provenance.json",
     params:
-        seed=lambda wildcards: SPECIMEN_INFO["yade"][wildcards.specimen]["seed"],
+        seed=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["seed"],
     log:
         f"{OUT}/logs/run_triaxial/iter{{iteration}}/{{specimen}}.log",
     benchmark:
@@ -136,13 +136,13 @@ rule render_liggghts_shear_box:
         context=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/shear_box.in.context.json",
         meshes=multiext(f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/", "lower.stl", "upper.stl", "lid.stl"),
     params:
-        seed=lambda wildcards: SPECIMEN_INFO["liggghts"][wildcards.specimen]["seed"],
+        seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
         particles=CFG["particles"],
         contact=CFG["contact"],
         liggghts_soil=CFG["liggghts_soil"],
-        shear_box=lambda wildcards: sized(CFG["shear_box"], SPECIMEN_INFO["liggghts"][wildcards.specimen]),
+        shear_box=lambda wildcards: sized(CFG["shear_box"], PLAN.specimen_info["liggghts"][wildcards.specimen]),
         fill=CFG["fill"],
-        stress=lambda wildcards: SPECIMEN_INFO["liggghts"][wildcards.specimen]["stress"],
+        stress=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["stress"],
     log:
         f"{OUT}/logs/render_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
     run:
@@ -171,7 +171,7 @@ rule run_liggghts_shear_box:
         curve=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/shear.txt",
         provenance=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/provenance.json",
     params:
-        seed=lambda wildcards: SPECIMEN_INFO["liggghts"][wildcards.specimen]["seed"],
+        seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
     log:
         f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
     benchmark:
@@ -202,7 +202,7 @@ rule liggghts_shear_strength:
     log:
         f"{OUT}/logs/liggghts_shear_strength/iter{{iteration}}.log",
     run:
-        logged(log[0], rule, tabulate_shear, [(SPECIMENS["liggghts"][name]["stress"], input[name]) for name in SPECIMENS["liggghts"]], output.table)
+        logged(log[0], rule, tabulate_shear, [(PLAN.specimens["liggghts"][name]["stress"], input[name]) for name in PLAN.specimens["liggghts"]], output.table)
 
 
 checkpoint calibration_fit:
@@ -241,7 +241,7 @@ rule calibration_result:
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
-        sections=lambda wildcards: MODEL_SECTIONS[wildcards.engine],
+        sections=lambda wildcards: PLAN.model_sections(wildcards.engine),
     log:
         f"{OUT}/logs/calibration_result/{{engine}}.log",
     run:

@@ -1,12 +1,13 @@
 # Calibration figures (paper Figs. 5-8) and pass figures (Figs. 11, 12), drawn from files on disk.
 from analysis.figures import plot_draft_series, plot_force_network, render_pass_snapshot
-from dempipe.atomic import read_json
+from analysis.study import NO_MEASUREMENT
 from calibration.figures import plot_mohr, plot_shear_box, plot_stress_strain, render_specimen
+from dempipe.atomic import read_json
 
 
 rule figure_stress_strain:
     input:
-        material=MATERIALS["yade"],
+        material=PLAN.material("yade"),
         shear=lambda wildcards: list(shear_curves(wildcards).values()),
     output:
         report(
@@ -17,12 +18,12 @@ rule figure_stress_strain:
     log:
         f"{OUT}/logs/figure_stress_strain.log",
     run:
-        logged(log[0], rule, plot_stress_strain, chosen_curves(input.material), shear_curves_by_stress(), output[0])
+        logged(log[0], rule, plot_stress_strain, chosen_curves(input.material), PLAN.shear_curves_by_stress(), output[0])
 
 
 rule figure_mohr:
     input:
-        material=MATERIALS["yade"],
+        material=PLAN.material("yade"),
         shear_fit=rules.shear_box_fit.output.fit,
     output:
         report(
@@ -50,12 +51,12 @@ rule figure_shear_box:
     log:
         f"{OUT}/logs/figure_shear_box.log",
     run:
-        logged(log[0], rule, plot_shear_box, shear_curves_by_stress(), input.table, input.fit, output[0])
+        logged(log[0], rule, plot_shear_box, PLAN.shear_curves_by_stress(), input.table, input.fit, output[0])
 
 
 rule figure_specimen:
     input:
-        material=MATERIALS["yade"],
+        material=PLAN.material("yade"),
     output:
         report(
             f"{OUT}/figures/fig07_specimen_bonds.png",
@@ -64,7 +65,7 @@ rule figure_specimen:
         ),
     params:
         # the highest confining pressure: the most bonds break there
-        specimen=FIRST_SPECIMEN[list(PRESSURES)[-1]],
+        specimen=PLAN.first_specimen[list(PLAN.pressures)[-1]],
     log:
         f"{OUT}/logs/figure_specimen.log",
     run:
@@ -73,17 +74,17 @@ rule figure_specimen:
 
 rule figure_draft_validation:
     input:
-        force=f"{OUT}/passes/{VALIDATION}/{FIRST}/force.txt",
+        force=f"{OUT}/passes/{PLAN.validation}/{PLAN.first_replicate}/force.txt",
         # the user's measured series (measurements.draft_series_file), when given
         measured=MEASURED.get("draft_series_file", []),
     output:
         report(
-            FIGURES["fig11_draft_validation"],
+            PLAN.figures["fig11_draft_validation"],
             caption="report/fig11_draft_validation.rst",
             category="Passes",
         ),
     params:
-        title=f"Draft, {condition_label(VALIDATION)}",
+        title=f"Draft, {PLAN.condition_label(PLAN.validation)}",
         note="" if "draft_series_file" in MEASURED else NO_MEASUREMENT,
     log:
         f"{OUT}/logs/figure_draft_validation.log",
@@ -102,16 +103,16 @@ rule figure_draft_validation:
 
 rule figure_draft_speeds:
     input:
-        [f"{OUT}/passes/{name}/{FIRST}/force.txt" for name in SPEED_SERIES.values()],
+        [f"{OUT}/passes/{name}/{PLAN.first_replicate}/force.txt" for name in PLAN.speed_series.values()],
     output:
         report(
-            FIGURES["fig12_draft_speeds"],
+            PLAN.figures["fig12_draft_speeds"],
             caption="report/fig12_draft_speeds.rst",
             category="Passes",
         ),
     params:
-        labels=[f"{speed:g} m/s" for speed in SPEED_SERIES],
-        title=f"Draft at {SPEED_DEPTH_M:g} m depth, rake {SPEED_RAKE_DEG:g} deg",
+        labels=[f"{speed:g} m/s" for speed in PLAN.speed_series],
+        title=f"Draft at {PLAN.speed_depth_m:g} m depth, rake {PLAN.speed_rake_deg:g} deg",
     log:
         f"{OUT}/logs/figure_draft_speeds.log",
     run:
@@ -120,18 +121,18 @@ rule figure_draft_speeds:
 
 rule figure_pass_snapshot:
     input:
-        snapshot=f"{OUT}/passes/{VALIDATION}/{FIRST}/snapshot.txt",
-        tool=f"{OUT}/passes/{VALIDATION}/{FIRST}/tool.stl",
-        context=f"{OUT}/passes/{VALIDATION}/{FIRST}/pass.in.context.json",
+        snapshot=f"{OUT}/passes/{PLAN.validation}/{PLAN.first_replicate}/snapshot.txt",
+        tool=f"{OUT}/passes/{PLAN.validation}/{PLAN.first_replicate}/tool.stl",
+        context=f"{OUT}/passes/{PLAN.validation}/{PLAN.first_replicate}/pass.in.context.json",
     output:
         report(
-            FIGURES["fig09_pass_3d"],
+            PLAN.figures["fig09_pass_3d"],
             caption="report/fig09_pass_3d.rst",
             category="Passes",
         ),
     params:
         bin=CFG["bin"],
-        title=f"Mid-pass, {condition_label(VALIDATION)}",
+        title=f"Mid-pass, {PLAN.condition_label(PLAN.validation)}",
     log:
         f"{OUT}/logs/figure_pass_snapshot.log",
     run:
@@ -145,19 +146,19 @@ rule figure_pass_snapshot:
 
 rule figure_force_network:
     input:
-        contacts=f"{OUT}/passes/{VALIDATION}/{FIRST}/contacts.txt",
-        tool=f"{OUT}/passes/{VALIDATION}/{FIRST}/tool.stl",
-        context=f"{OUT}/passes/{VALIDATION}/{FIRST}/pass.in.context.json",
+        contacts=f"{OUT}/passes/{PLAN.validation}/{PLAN.first_replicate}/contacts.txt",
+        tool=f"{OUT}/passes/{PLAN.validation}/{PLAN.first_replicate}/tool.stl",
+        context=f"{OUT}/passes/{PLAN.validation}/{PLAN.first_replicate}/pass.in.context.json",
     output:
         report(
-            FIGURES["fig10_force_network"],
+            PLAN.figures["fig10_force_network"],
             caption="report/fig10_force_network.rst",
             category="Passes",
         ),
     params:
         centre_y=CFG["bin"]["width_m"] / 2,
         half_width=CFG["particles"]["radius_max_m"] * 2,
-        title=f"Contact forces mid-pass near the centre plane, {condition_label(VALIDATION)}",
+        title=f"Contact forces mid-pass near the centre plane, {PLAN.condition_label(PLAN.validation)}",
     log:
         f"{OUT}/logs/figure_force_network.log",
     run:

@@ -1,7 +1,7 @@
 # Tool meshes: one parametric sweep per rake angle and swept geometry (or the user's CAD file),
 # and previews.
+from dempipe.geometry import SweepGeometry
 from meshes.preview import preview_in_bin, preview_tool
-from meshes.sweep import SweepGeometry
 from meshes.tool import import_tool, make_sweep
 
 
@@ -10,9 +10,9 @@ rule sweep_mesh:
         stl=f"{OUT}/meshes/{{tool}}/sweep.stl",
         meta=f"{OUT}/meshes/{{tool}}/sweep.json",
     params:
-        geometry=lambda wildcards: SweepGeometry(**TOOLS[wildcards.tool]),
-        element_size=ELEMENT_SIZE_M,
-        depth=DEEPEST_M,
+        geometry=lambda wildcards: SweepGeometry(**PLAN.tools[wildcards.tool]),
+        element_size=PLAN.element_size_m,
+        depth=PLAN.deepest_m,
     log:
         f"{OUT}/logs/sweep_mesh/{{tool}}.log",
     run:
@@ -27,8 +27,8 @@ rule cad_mesh:
         meta=f"{OUT}/meshes/cad/tool.json",
     params:
         cad=lambda wildcards: CFG["tool"]["cad"],
-        element_size=ELEMENT_SIZE_M,
-        depth=DEEPEST_M,
+        element_size=PLAN.element_size_m,
+        depth=PLAN.deepest_m,
     log:
         f"{OUT}/logs/cad_mesh.log",
     run:
@@ -49,31 +49,31 @@ rule cad_mesh:
 
 rule figure_tool_mesh:
     input:
-        stl=TOOL_MESH,
+        stl=PLAN.tool_mesh,
     output:
         report(
-            FIGURES["fig02_tool_mesh"],
+            PLAN.figures["fig02_tool_mesh"],
             caption="report/fig02_tool_mesh.rst",
             category="Tool",
         ),
     log:
         f"{OUT}/logs/figure_tool_mesh.log",
     run:
-        logged(log[0], rule, preview_tool, input.stl, output[0], title=TOOL_TITLE)
+        logged(log[0], rule, preview_tool, input.stl, output[0], title=PLAN.tool_title)
 
 
 rule figure_tool_in_bin:
     input:
-        stl=TOOL_MESH,
+        stl=PLAN.tool_mesh,
     output:
         report(
-            FIGURES["tool_in_bin"],
+            PLAN.figures["tool_in_bin"],
             caption="report/tool_in_bin.rst",
             category="Tool",
         ),
     params:
         bin=CFG["bin"],
-        depth=DEEPEST_M,
+        depth=PLAN.deepest_m,
     log:
         f"{OUT}/logs/figure_tool_in_bin.log",
     run:
@@ -85,5 +85,5 @@ rule figure_tool_in_bin:
             output[0],
             bin_cfg=params.bin,
             depth=params.depth,
-            title=f"{TOOL_TITLE} at {params.depth:g} m depth",
+            title=f"{PLAN.tool_title} at {params.depth:g} m depth",
         )

@@ -1,9 +1,9 @@
 # Tool passes through the settled bin (LIGGGHTS), one job per study condition and replicate,
 # then the draft table, pooled over replicates. Every pass of a replicate reads its bed's
 # restart: each bin is settled once (per swept soil value).
-from analysis.draft import tabulate_drafts
-from dempipe.soil_bin import place_for_pass, render_pass, write_pass_draft
+from analysis.draft import tabulate_drafts, write_pass_draft
 from dempipe.stage import run_input
+from soil_bin.passes import place_for_pass, render_pass
 
 
 rule place_tool:
@@ -15,7 +15,7 @@ rule place_tool:
         placement=f"{OUT}/passes/{{condition}}/{{replicate}}/tool.json",
     params:
         bin=CFG["bin"],
-        depth=lambda wildcards: CONDITIONS[wildcards.condition]["depth_m"],
+        depth=lambda wildcards: PLAN.conditions[wildcards.condition]["depth_m"],
         gap=CFG["particles"]["radius_max_m"],
     log:
         f"{OUT}/logs/place_tool/{{condition}}/{{replicate}}.log",
@@ -30,7 +30,7 @@ rule place_tool:
 
 rule render_pass:
     input:
-        material=MATERIALS["liggghts"],
+        material=PLAN.material("liggghts"),
         stl=rules.place_tool.output.stl,
         placement=rules.place_tool.output.placement,
     output:
@@ -42,7 +42,7 @@ rule render_pass:
         bin=CFG["bin"],
         fill=CFG["fill"],
         passes=CFG["passes"],
-        speed=lambda wildcards: CONDITIONS[wildcards.condition]["speed_m_s"],
+        speed=lambda wildcards: PLAN.conditions[wildcards.condition]["speed_m_s"],
         end_clearance=2 * CFG["particles"]["radius_max_m"],
     log:
         f"{OUT}/logs/render_pass/{{condition}}/{{replicate}}.log",
@@ -77,7 +77,7 @@ rule run_pass:
         contacts=temp(f"{OUT}/passes/{{condition}}/{{replicate}}/contacts.txt"),
         provenance=f"{OUT}/passes/{{condition}}/{{replicate}}/provenance.json",
     params:
-        seed=lambda wildcards: REPLICATES[wildcards.replicate],
+        seed=lambda wildcards: PLAN.replicates[wildcards.replicate],
     log:
         f"{OUT}/logs/run_pass/{{condition}}/{{replicate}}.log",
     benchmark:
@@ -115,7 +115,7 @@ rule pass_draft:
     output:
         summary=f"{OUT}/passes/{{condition}}/{{replicate}}/draft.json",
     params:
-        condition=lambda wildcards: {**CONDITIONS[wildcards.condition], "seed": REPLICATES[wildcards.replicate]},
+        condition=lambda wildcards: {**PLAN.conditions[wildcards.condition], "seed": PLAN.replicates[wildcards.replicate]},
         bin_length=CFG["bin"]["length_m"],
     log:
         f"{OUT}/logs/pass_draft/{{condition}}/{{replicate}}.log",
@@ -130,12 +130,12 @@ rule pass_draft:
 
 rule draft_table:
     input:
-        [f"{OUT}/passes/{name}/{replicate}/draft.json" for name in CONDITIONS for replicate in REPLICATES],
+        [f"{OUT}/passes/{name}/{replicate}/draft.json" for name in PLAN.conditions for replicate in PLAN.replicates],
     output:
         table=f"{OUT}/passes/draft.csv",
         passes=f"{OUT}/passes/passes.csv",
     params:
-        swept=SWEPT,
+        swept=PLAN.swept,
     log:
         f"{OUT}/logs/draft_table.log",
     run:

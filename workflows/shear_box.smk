@@ -12,13 +12,13 @@ rule render_shear_box:
         script=f"{OUT}/shear_box/{{box_run}}/shear_box.py",
         context=f"{OUT}/shear_box/{{box_run}}/shear_box.py.context.json",
     params:
-        seed=lambda wildcards: BOX_RUNS[wildcards.box_run]["seed"],
+        seed=lambda wildcards: PLAN.box_runs[wildcards.box_run]["seed"],
         particles=CFG["particles"],
         contact=CFG["contact"],
         bond=CFG["bond"],
-        shear_box=lambda wildcards: sized(CFG["shear_box"], BOX_RUNS[wildcards.box_run]),
+        shear_box=lambda wildcards: sized(CFG["shear_box"], PLAN.box_runs[wildcards.box_run]),
         triaxial=CFG["triaxial"],
-        stress=lambda wildcards: BOX_RUNS[wildcards.box_run]["stress"],
+        stress=lambda wildcards: PLAN.box_runs[wildcards.box_run]["stress"],
     log:
         f"{OUT}/logs/render_shear_box/{{box_run}}.log",
     run:
@@ -46,7 +46,7 @@ rule run_shear_box:
         curve=f"{OUT}/shear_box/{{box_run}}/shear.csv",
         provenance=f"{OUT}/shear_box/{{box_run}}/provenance.json",
     params:
-        seed=lambda wildcards: BOX_RUNS[wildcards.box_run]["seed"],
+        seed=lambda wildcards: PLAN.box_runs[wildcards.box_run]["seed"],
     log:
         f"{OUT}/logs/run_shear_box/{{box_run}}.log",
     benchmark:
@@ -81,7 +81,7 @@ rule shear_box_fit:
             log[0],
             rule,
             tabulate_shear,
-            [(NORMAL_STRESSES[name], input[name]) for name in NORMAL_STRESSES],
+            [(PLAN.normal_stresses[name], input[name]) for name in PLAN.normal_stresses],
             output.table,
             output.fit,
         )

@@ -7,13 +7,13 @@ from calibration.size_study import write_size_fit, write_size_study
 
 rule size_fit:
     input:
-        lambda wildcards: [path for _, path in size_runs(wildcards.size_test, wildcards.particles)],
+        lambda wildcards: [path for _, path in PLAN.size_runs(wildcards.size_test, wildcards.particles)],
     output:
         table=f"{OUT}/size_study/{{size_test}}/particles~{{particles}}/strength.csv",
         fit=f"{OUT}/size_study/{{size_test}}/particles~{{particles}}/fit.json",
     params:
-        runs=lambda wildcards: size_runs(wildcards.size_test, wildcards.particles),
-        factor=lambda wildcards: int(wildcards.particles) / CFG[SIZE_TESTS[wildcards.size_test][1]]["specimen_particles"],
+        runs=lambda wildcards: PLAN.size_runs(wildcards.size_test, wildcards.particles),
+        factor=lambda wildcards: int(wildcards.particles) / CFG[TESTS[wildcards.size_test][1]]["specimen_particles"],
         particles=CFG["particles"],
     log:
         f"{OUT}/logs/size_fit/{{size_test}}/particles~{{particles}}.log",
@@ -34,7 +34,7 @@ rule size_fit:
 
 rule size_study:
     input:
-        SIZE_FITS,
+        PLAN.size_fits,
     output:
         table=f"{OUT}/size_study/size_study.csv",
         summary=f"{OUT}/size_study/size_study.json",

@@ -2,23 +2,23 @@
 # packing, correct the solid density so the bed has the target bulk density, measure again.
 # One bed per replicate (packing seed) and swept soil value; every pass of that replicate and
 # soil starts from it.
-from analysis.packing import tabulate_bed
-from dempipe.soil_bin import render_densify, render_fill
 from dempipe.stage import run_input
+from soil_bin.bed import render_densify, render_fill
+from soil_bin.packing import tabulate_bed
 
 
 rule render_fill:
     input:
-        material=MATERIALS["liggghts"],
+        material=PLAN.material("liggghts"),
     output:
         deck=f"{OUT}/soil_bin/{{soil}}/fill/fill.in",
         context=f"{OUT}/soil_bin/{{soil}}/fill/fill.in.context.json",
         plate=f"{OUT}/soil_bin/{{soil}}/fill/plate.stl",
     params:
-        seed=lambda wildcards: BEDS[wildcards.soil]["seed"],
+        seed=lambda wildcards: PLAN.beds[wildcards.soil]["seed"],
         particles=CFG["particles"],
         contact=CFG["contact"],
-        soil=lambda wildcards: BEDS[wildcards.soil]["soil"],
+        soil=lambda wildcards: PLAN.beds[wildcards.soil]["soil"],
         bin=CFG["bin"],
         fill=CFG["fill"],
     log:
@@ -49,7 +49,7 @@ rule fill_bin:
         restart=f"{OUT}/soil_bin/{{soil}}/fill/settled.restart",
         provenance=f"{OUT}/soil_bin/{{soil}}/fill/provenance.json",
     params:
-        seed=lambda wildcards: BEDS[wildcards.soil]["seed"],
+        seed=lambda wildcards: PLAN.beds[wildcards.soil]["seed"],
     log:
         f"{OUT}/logs/fill_bin/{{soil}}.log",
     benchmark:
@@ -85,7 +85,7 @@ rule bin_packing:
     params:
         length=CFG["bin"]["length_m"],
         width=CFG["bin"]["width_m"],
-        target=lambda wildcards: BEDS[wildcards.soil]["soil"]["bulk_density_kg_m3"],
+        target=lambda wildcards: PLAN.beds[wildcards.soil]["soil"]["bulk_density_kg_m3"],
         slice_height=CFG["particles"]["radius_min_m"],
     log:
         f"{OUT}/logs/bin_packing/{{soil}}/{{bed}}.log",
@@ -106,7 +106,7 @@ rule bin_packing:
 
 rule render_densify:
     input:
-        material=MATERIALS["liggghts"],
+        material=PLAN.material("liggghts"),
         packing=f"{OUT}/soil_bin/{{soil}}/fill/packing.json",
     output:
         deck=f"{OUT}/soil_bin/{{soil}}/corrected/densify.in",
@@ -116,7 +116,7 @@ rule render_densify:
         contact=CFG["contact"],
         bin=CFG["bin"],
         fill=CFG["fill"],
-        target=lambda wildcards: BEDS[wildcards.soil]["soil"]["bulk_density_kg_m3"],
+        target=lambda wildcards: PLAN.beds[wildcards.soil]["soil"]["bulk_density_kg_m3"],
     log:
         f"{OUT}/logs/render_densify/{{soil}}.log",
     run:
@@ -145,7 +145,7 @@ rule densify_bin:
         restart=f"{OUT}/soil_bin/{{soil}}/corrected/settled.restart",
         provenance=f"{OUT}/soil_bin/{{soil}}/corrected/provenance.json",
     params:
-        seed=lambda wildcards: BEDS[wildcards.soil]["seed"],
+        seed=lambda wildcards: PLAN.beds[wildcards.soil]["seed"],
     log:
         f"{OUT}/logs/densify_bin/{{soil}}.log",
     threads: CFG["engines"]["liggghts_ranks"]

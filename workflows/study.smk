@@ -9,7 +9,7 @@ rule study_tables:
     input:
         drafts=rules.draft_table.output.table,
         passes=rules.draft_table.output.passes,
-        bin_soil=MATERIALS["liggghts"],
+        bin_soil=PLAN.material("liggghts"),
         # the user's measured mean drafts (measurements.draft_means_file), when given
         measured=MEASURED.get("draft_means_file", []),
     output:
@@ -19,8 +19,8 @@ rule study_tables:
         measured_summary=f"{OUT}/analysis/measured_comparison.json",
         effects=f"{OUT}/analysis/effects.json",
     params:
-        depth=SPEED_DEPTH_M,
-        reference=REFERENCE,
+        depth=PLAN.speed_depth_m,
+        reference=PLAN.reference,
         target=TARGET,
         tool_friction=CFG["contact"]["tool_friction"],
         bulk_density=CFG["soil"]["bulk_density_kg_m3"],
@@ -39,10 +39,10 @@ rule figure_draft_rake:
         drafts=rules.draft_table.output.table,
         analytic=rules.study_tables.output.analytic,
     output:
-        report(FIGURES["fig13_draft_rake"], caption="report/fig13_draft_rake.rst", category="Study"),
+        report(PLAN.figures["fig13_draft_rake"], caption="report/fig13_draft_rake.rst", category="Study"),
     params:
-        depth=SPEED_DEPTH_M,
-        reference=REFERENCE,
+        depth=PLAN.speed_depth_m,
+        reference=PLAN.reference,
     log:
         f"{OUT}/logs/figure_draft_rake.log",
     run:
@@ -54,27 +54,27 @@ rule figure_draft_surface:
         drafts=rules.draft_table.output.table,
         fit=rules.study_tables.output.fit,
     output:
-        report(FIGURES["fig14_draft_surface"], caption="report/fig14_draft_surface.rst", category="Study"),
+        report(PLAN.figures["fig14_draft_surface"], caption="report/fig14_draft_surface.rst", category="Study"),
     params:
-        depth=SPEED_DEPTH_M,
-        reference=REFERENCE,
+        depth=PLAN.speed_depth_m,
+        reference=PLAN.reference,
     log:
         f"{OUT}/logs/figure_draft_surface.log",
     run:
         logged(log[0], rule, plot_draft_surface, input.drafts, input.fit, output[0], depth=params.depth, reference=params.reference)
 
 
-if SWEPT:
+if PLAN.swept:
 
     rule figure_draft_sweep:
         input:
             drafts=rules.draft_table.output.table,
         output:
-            report(FIGURES["fig15_draft_sweep"], caption="report/fig15_draft_sweep.rst", category="Study"),
+            report(PLAN.figures["fig15_draft_sweep"], caption="report/fig15_draft_sweep.rst", category="Study"),
         params:
-            reference=REFERENCE,
-            rake=SPEED_RAKE_DEG,
-            speed=SWEEP_SPEED_M_S,
+            reference=PLAN.reference,
+            rake=PLAN.speed_rake_deg,
+            speed=PLAN.sweep_speed_m_s,
         log:
             f"{OUT}/logs/figure_draft_sweep.log",
         run:
@@ -89,8 +89,8 @@ rule report:
     output:
         html=f"{OUT}/report.html",
     params:
-        captions={name: caption_text(name) for name in FIGURES},
+        captions={name: caption_text(name) for name in PLAN.figures},
     log:
         f"{OUT}/logs/report.log",
     run:
-        logged(log[0], rule, write_report, output.html, **report_arguments(input, params.captions))
+        logged(log[0], rule, write_report, output.html, input, config_path=CONFIG_FILE, captions=params.captions)

@@ -9,7 +9,8 @@ rule summary:
         summary=f"{OUT}/summary.json",
     params:
         config_name=config_name(CONFIG_FILE),
+        swept=PLAN.swept,
     log:
         f"{OUT}/logs/summary.log",
     run:
-        logged(log[0], rule, write_summary, output.summary, config_name=params.config_name, **summary_arguments(input, wildcards))
+        logged(log[0], rule, write_summary, output.summary, input, config_name=params.config_name, swept_columns=params.swept)

@@ -1,6 +1,6 @@
 # Direct shear box in YADE: a square box of facets split at the shear plane, a lid held at a
 # constant normal force, cohesive bonds made once after consolidation, then the upper frame
-# pulled along x at constant speed. Rendered by dempipe.contexts.shear_box_context.
+# pulled along x at constant speed. Rendered by calibration.shear_box.shear_box_context.
 # Runs as `yade -n -x` under Debian's Python: imports only yade and the standard library.
 # Gravity is off, as in the triaxial test: the applied stresses set the state.
 import csv
@@ -52,7 +52,7 @@ def loose_cloud(size, radii, counts, seed):
             placed.append((c, radius))
     return [(Vector3(*c), r) for c, r in placed]
 
-# The box of dempipe.contexts.shear_box_geometry, shared with the LIGGGHTS shear box.
+# The box of calibration.shear_box.shear_box_geometry, shared with the LIGGGHTS shear box.
 side = 0.42420569977783024
 plane = 0.12726170993334907
 cloud_height = 0.5904943340907395

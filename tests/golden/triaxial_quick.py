@@ -1,6 +1,6 @@
 # Triaxial compression of a bonded sphere packing in YADE: isotropic consolidation at sigma3 by
 # six walls, cohesive bonds made once at every contact, then strain-controlled axial loading
-# along y at constant sigma3. Rendered by dempipe.contexts.triaxial_context.
+# along y at constant sigma3. Rendered by calibration.triaxial.triaxial_context.
 # Runs as `yade -n -x` under Debian's Python: imports only yade and the standard library.
 import csv
 import math

@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from analysis.dumps import DumpError, parse_dumps, read_dumps
 from dempipe.atomic import write_csv, write_json
+from dempipe.dumps import DumpError, parse_dumps, read_dumps
 
 DUMP_COLUMNS = ("id", "type", "x", "y", "z", "radius", "mass")
 

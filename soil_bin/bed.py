@@ -1,29 +1,23 @@
-"""Stages of the soil bin: fill it, correct the bed's density, place the tool, render a pass,
-read its draft. The soil model is the LIGGGHTS calibration's (``calibration/liggghts/material.json``)."""
+"""A bed of the soil bin: fill it, correct its density, measure it. The soil model is the
+LIGGGHTS calibration's (``calibration/liggghts/material.json``)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from analysis.draft import read_force_series, summarise_draft
-from analysis.packing import tabulate_bed
 from dempipe.atomic import read_json, write_json
-from dempipe.contexts import corrected_density, densify_context, fill_context, pass_context
+from dempipe.soil_model import read_soil_model
 from dempipe.stage import render_input, run_input
 from meshes.surface import grid_quad, write_stl
-from meshes.tool import metadata_path, place_tool
-
-
-def soil_model(material_path) -> dict:
-    """The calibrated LIGGGHTS soil (friction, cohesion energy density, rolling friction)."""
-    return read_json(material_path)["liggghts"]
+from soil_bin.contexts import corrected_density, densify_context, fill_context
+from soil_bin.packing import tabulate_bed
 
 
 def render_fill(material_path, out, *, seed: int, particles: dict, contact: dict, soil: dict,
                 bin_cfg: dict, fill: dict) -> None:
     """The fill deck, and beside it the compaction plate's mesh (at z = 0; the deck lifts it)."""
-    context = fill_context(seed, particles, contact, soil_model(material_path), soil, bin_cfg,
-                           fill)
+    context = fill_context(seed, particles, contact, read_soil_model(material_path), soil,
+                           bin_cfg, fill)
     corners = [(x, y, 0.0) for x, y in context["plate_corners"]]
     write_stl(Path(out).with_name(context["plate_file"]),
               *grid_quad(corners, context["plate_mesh_size"]))
@@ -36,39 +30,8 @@ def render_densify(material_path, packing_path, out, *, particles: dict, contact
     measured = read_json(packing_path)["bulk_density_kg_m3"]
     density = corrected_density(particles["density_kg_m3"], measured, target_bulk_density)
     render_input("liggghts/densify.in.j2", densify_context(
-        particles, contact, soil_model(material_path), bin_cfg, fill, solid_density=density), out)
-
-
-def place_for_pass(mesh_path, packing_path, out_stl, *, bin_cfg: dict, depth: float,
-                   gap: float) -> dict:
-    """The tool placed at ``depth`` below the settled bed's mass-equivalent surface (where
-    the solid-fraction profile falls to half its core value: ``analysis.packing``)."""
-    surface = read_json(packing_path)["surface_height_m"]
-    return place_tool(mesh_path, out_stl, bin_cfg=bin_cfg, soil_surface=surface, depth=depth,
-                      gap=gap)
-
-
-def render_pass(material_path, placed_stl, out, *, particles: dict, contact: dict, bin_cfg: dict,
-                fill: dict, passes: dict, speed: float, end_clearance: float) -> None:
-    """The pass deck: the tool travels from its start until its front is ``end_clearance``
-    short of the far wall."""
-    placement = read_json(metadata_path(placed_stl))
-    travel = bin_cfg["length_m"] - end_clearance - placement["front_x_m"]
-    render_input("liggghts/pass.in.j2", pass_context(
-        particles, contact, soil_model(material_path), bin_cfg, fill, speed=speed, front_start=placement["front_x_m"],
-        travel=travel, output_interval_s=passes["output_interval_s"],
-        vtk_interval_s=passes["vtk_interval_s"]), out)
-
-
-def write_pass_draft(force_path, placed_stl, out_json, *, condition: dict,
-                     bin_length: float) -> dict:
-    placement = read_json(metadata_path(placed_stl))
-    summary = {**condition, "tool_width_m": placement["width_m"],
-               **summarise_draft(read_force_series(force_path),
-                                              tool_length=placement["length_m"],
-                                              depth=condition["depth_m"], bin_length=bin_length)}
-    write_json(out_json, summary)
-    return summary
+        particles, contact, read_soil_model(material_path), bin_cfg, fill,
+        solid_density=density), out)
 
 
 def settle_bed(folder, *, material_path, seed: int, particles: dict, contact: dict, soil: dict,

@@ -1,0 +1,41 @@
+"""The YADE materials and specimens of the virtual tests, and where a calibration starts."""
+
+from __future__ import annotations
+
+from dempipe import contact
+
+
+def initial_micro(section: dict) -> dict:
+    """The micro-parameters a calibration starts from: the friction of its config section
+    (``contact``, Table 3, for YADE; ``liggghts_soil`` for LIGGGHTS) at strength factor 1."""
+    return {"friction": section["friction"], "strength_scale": 1.0}
+
+
+def yade_material(particles: dict, contact_cfg: dict, bond: dict, micro: dict) -> dict:
+    """CohFrictMat parameters for the PFC3D-style config and the calibrated micro-parameters."""
+    r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
+                                 particles["size_classes"])
+    kn, ks = contact_cfg["normal_stiffness_n_m"], contact_cfg["shear_stiffness_n_m"]
+    scale, lam = micro["strength_scale"], bond["radius_multiplier"]
+    return {
+        "young": contact.yade_young_modulus(kn, r_mean),
+        "poisson": contact.yade_poisson(kn, ks),
+        "normal_stiffness": kn,
+        "friction": micro["friction"],
+        "rolling_resistance": contact_cfg["rolling_resistance"],
+        "rolling_stiffness": contact_cfg["rolling_stiffness_ratio"],
+        "local_damping": contact_cfg["local_damping"],
+        "normal_cohesion": contact.yade_bond(scale * bond["normal_strength_pa"], lam),
+        "shear_cohesion": contact.yade_bond(scale * bond["shear_strength_pa"], lam),
+        "bond_normal_stiffness_fraction": contact.bond_stiffness_fraction(
+            bond["normal_stiffness_pa_m"], lam, particles["radius_min_m"], kn),
+        "density": particles["density_kg_m3"],
+    }
+
+
+def specimen(seed: int, particles: dict, count: int) -> dict:
+    """A YADE specimen's seed, size classes and spheres per class (equal mass fractions)."""
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    return {"seed": seed, "class_radii": radii, "class_counts": contact.class_counts(radii, count)}
+

@@ -1,0 +1,417 @@
+"""What a validated config asks the workflow to make: its runs, their names and their files.
+
+``Plan.from_config`` is built once per workflow parse; the rule files read names and paths
+from it and hold no planning of their own. Every value is derived from the config alone, so
+the plan is tested without Snakemake. Runs are named by the parameters that make them
+(``dempipe.naming.run_name``); the name maps back to the numbers.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from dempipe.config import study_values
+from dempipe.naming import run_name
+from dempipe.sweep import bed_name, condition_config, reference, study_conditions, tool_name
+
+ENGINES = ("yade", "liggghts")
+# virtual test -> (engine, config section, its stresses' key, the stress's run-name key)
+TESTS = {
+    "yade_triaxial": ("yade", "triaxial", "confining_pressures_pa", "sigma3_pa"),
+    "yade_shear_box": ("yade", "shear_box", "normal_stresses_pa", "sigma_n_pa"),
+    "liggghts_shear_box": ("liggghts", "shear_box", "normal_stresses_pa", "sigma_n_pa"),
+}
+# each engine's calibration test, and the file a finished specimen of it leaves
+CALIBRATION_TESTS = {"yade": "yade_triaxial", "liggghts": "liggghts_shear_box"}
+SPECIMEN_RESULT = {"yade_triaxial": "summary.json", "liggghts_shear_box": "shear.txt",
+                   "yade_shear_box": "shear.csv"}
+FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
+                "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",
+                "fig10_force_network", "fig11_draft_validation", "fig12_draft_speeds",
+                "fig13_draft_rake", "fig14_draft_surface")
+
+
+# The summary's and the report's named inputs carry their figures and provenance records
+# under these prefixes, so the builders take Snakemake's inputs as they are.
+FIGURE, PROVENANCE = "figure ", "provenance "
+
+
+def prefixed(inputs, prefix: str) -> dict[str, str]:
+    """The named inputs under ``prefix``, by the rest of their names."""
+    return {key[len(prefix):]: value for key, value in inputs.items() if key.startswith(prefix)}
+
+
+def particle_counts(config: dict, test: str) -> list[int]:
+    """The specimen sizes a test is run at in the size study (none without its section)."""
+    own = config[TESTS[test][1]]["specimen_particles"]
+    return [round(f * own) for f in config.get("size_study", {}).get("particle_factors", [])]
+
+
+def specimens(config: dict, test: str, particles: int | None = None) -> dict[str, dict]:
+    """Specimen name -> its stress, seed and particle count. Names are stress/seed
+    (``sigma3_pa~1000/seed~1``), under ``particles~N/`` unless N is the config's own count,
+    so the config's size shares its runs with the calibration's iteration 0."""
+    _, section, stresses, stress_key = TESTS[test]
+    own = config[section]["specimen_particles"]
+    particles = own if particles is None else particles
+    prefix = "" if particles == own else run_name(particles=particles) + "/"
+    first = config["seed"]
+    seeds = range(first, first + config["calibration"]["specimens_per_stress"])
+    return {f"{prefix}{run_name(**{stress_key: stress})}/{run_name(seed=seed)}":
+            {"stress": stress, "seed": seed, "particles": particles}
+            for stress in config[section][stresses] for seed in seeds}
+
+
+def sized(section: dict, specimen: dict) -> dict:
+    """A virtual test's config section at one specimen's particle count."""
+    return {**section, "specimen_particles": specimen["particles"]}
+
+
+def _alternatives(names) -> str:
+    return "|".join(re.escape(name) for name in names)
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The runs of one config, with outputs under ``out``."""
+
+    cfg: dict
+    out: str
+
+    @classmethod
+    def from_config(cls, cfg: dict, *, out: str) -> Plan:
+        return cls(cfg, out)
+
+    # ---- calibration: specimens of the virtual tests
+    @functools.cached_property
+    def pressures(self) -> dict[str, float]:
+        return {run_name(sigma3_pa=p): p for p in self.cfg["triaxial"]["confining_pressures_pa"]}
+
+    @functools.cached_property
+    def normal_stresses(self) -> dict[str, float]:
+        return {run_name(sigma_n_pa=s): s for s in self.cfg["shear_box"]["normal_stresses_pa"]}
+
+    @functools.cached_property
+    def specimens(self) -> dict[str, dict[str, dict]]:
+        """Each engine's calibration specimens: every stress at each packing seed."""
+        return {engine: specimens(self.cfg, test) for engine, test in CALIBRATION_TESTS.items()}
+
+    @functools.cached_property
+    def first_specimen(self) -> dict[str, str]:
+        """Stress name -> its first seed's specimen, the one the figures show."""
+        seed = run_name(seed=self.cfg["seed"])
+        return {name: f"{name}/{seed}" for name in (*self.pressures, *self.normal_stresses)}
+
+    @functools.cached_property
+    def size_specimens(self) -> dict[str, dict[int, dict[str, dict]]]:
+        """The size study: test -> particle count -> specimens. The triaxial and LIGGGHTS
+        specimens run as their calibration's iteration 0, the YADE box's as shear_box/start/."""
+        return {test: {n: specimens(self.cfg, test, n) for n in particle_counts(self.cfg, test)}
+                for test in TESTS}
+
+    @functools.cached_property
+    def specimen_info(self) -> dict[str, dict[str, dict]]:
+        """Every specimen an engine's calibration rules can make, by name."""
+        return {engine: {name: info
+                         for runs in (self.specimens[engine], *self.size_specimens[test].values())
+                         for name, info in runs.items()}
+                for engine, test in CALIBRATION_TESTS.items()}
+
+    @functools.cached_property
+    def box_runs(self) -> dict[str, dict]:
+        """YADE shear boxes: the check of the calibrated material (one per normal stress) and
+        the size study's on the starting soil (``start/...``)."""
+        checks = {name: {"stress": s, "seed": self.cfg["seed"],
+                         "particles": self.cfg["shear_box"]["specimen_particles"]}
+                  for name, s in self.normal_stresses.items()}
+        starts = {f"start/{name}": info
+                  for runs in self.size_specimens["yade_shear_box"].values()
+                  for name, info in runs.items()}
+        return {**checks, **starts}
+
+    def calibration_dir(self, engine: str) -> str:
+        return f"{self.out}/calibration/{engine}"
+
+    def material(self, engine: str) -> str:
+        return f"{self.calibration_dir(engine)}/material.json"
+
+    def iteration_dir(self, engine: str, n) -> str:
+        return f"{self.calibration_dir(engine)}/iter{n}"
+
+    def specimen_files(self, engine: str, iteration, leaf: str) -> dict[str, str]:
+        """Specimen name -> one file of it, for every calibration specimen of an iteration."""
+        folder = self.iteration_dir(engine, iteration)
+        return {name: f"{folder}/{name}/{leaf}" for name in self.specimens[engine]}
+
+    def previous_fits(self, engine: str, iteration) -> list[str]:
+        return [f"{self.iteration_dir(engine, n)}/fit.json" for n in range(int(iteration))]
+
+    def iteration_limit(self, engine: str) -> int:
+        limit = self.cfg["calibration"]["max_iterations"]
+        if engine == "liggghts":
+            return self.cfg["liggghts_soil"].get("max_iterations", limit)
+        return limit
+
+    def box_micro(self, box_run: str) -> str:
+        """The micro-parameters a YADE box runs on: the starting or the calibrated ones."""
+        if box_run.startswith("start/"):
+            return f"{self.iteration_dir('yade', 0)}/micro.json"
+        return self.material("yade")
+
+    def shear_curves(self) -> dict[str, str]:
+        """The YADE shear box check's curves, by run name."""
+        return {name: f"{self.out}/shear_box/{name}/shear.csv" for name in self.normal_stresses}
+
+    def shear_curves_by_stress(self) -> dict[float, str]:
+        return {s: f"{self.out}/shear_box/{name}/shear.csv" for name, s in self.normal_stresses.items()}
+
+    def model_sections(self, engine: str) -> dict[str, dict]:
+        """The config sections an engine's calibrated model is built from."""
+        keys = {"yade": ("particles", "contact", "bond"), "liggghts": ("contact", "liggghts_soil")}
+        return {key: self.cfg[key] for key in keys[engine]}
+
+    def size_runs(self, test: str, particles) -> list[tuple[float, str]]:
+        """(stress, result file) of every specimen of one test and size in the size study."""
+        folder = {"yade_triaxial": self.iteration_dir("yade", 0),
+                  "liggghts_shear_box": self.iteration_dir("liggghts", 0),
+                  "yade_shear_box": f"{self.out}/shear_box/start"}[test]
+        return [(info["stress"], f"{folder}/{name}/{SPECIMEN_RESULT[test]}")
+                for name, info in self.size_specimens[test][int(particles)].items()]
+
+    @functools.cached_property
+    def size_fits(self) -> list[str]:
+        return [f"{self.out}/size_study/{test}/particles~{n}/fit.json"
+                for test, sizes in self.size_specimens.items() for n in sizes]
+
+    @functools.cached_property
+    def size_study_outputs(self) -> dict[str, str]:
+        """The size study's table and verdicts, for the summary and the report."""
+        if "size_study" not in self.cfg:
+            return {}
+        return {"size_study_table": f"{self.out}/size_study/size_study.csv",
+                "size_study_summary": f"{self.out}/size_study/size_study.json"}
+
+    # ---- the study: tools, beds, passes
+    @property
+    def study(self) -> dict:
+        return self.cfg["study"]
+
+    @functools.cached_property
+    def conditions(self) -> dict[str, dict]:
+        """Passes by name: rake_deg~B/speed_m_s~V/depth_m~D, then any swept parameter by the
+        last part of its key path (.../wing_span_m~0.25)."""
+        return {run_name(**c): c for c in study_conditions(self.study)}
+
+    @functools.cached_property
+    def reference(self) -> dict:
+        """The swept values the paper's figures (Figs. 11-14) are drawn at."""
+        return reference(self.study)
+
+    @property
+    def swept(self) -> list[str]:
+        return list(self.reference)
+
+    @functools.cached_property
+    def deepest_m(self) -> float:
+        return max(study_values(self.study, "depth_m"))
+
+    @property
+    def element_size_m(self) -> float:
+        return self.cfg["tool"].get("element_size_m", self.cfg["particles"]["radius_min_m"])
+
+    @property
+    def has_cad(self) -> bool:
+        return "cad" in self.cfg["tool"]
+
+    @functools.cached_property
+    def tools(self) -> dict[str, dict]:
+        """One parametric sweep per rake angle and swept geometry, and the config's own tool
+        (Fig. 2: its rake at the swept geometry's first values)."""
+        own = {"rake_deg": self.cfg["tool"]["geometry"]["rake_deg"], **self.reference}
+        return {tool_name(self.study, c): {**condition_config(self.cfg, c)["tool"]["geometry"],
+                                          "rake_deg": c["rake_deg"]}
+                for c in (own, *self.conditions.values())}
+
+    def sweep_mesh(self, tool: str) -> str:
+        return f"{self.out}/meshes/{tool}/sweep.stl"
+
+    @functools.cached_property
+    def tool_mesh(self) -> str:
+        """The mesh of Fig. 2: the user's CAD tool, or the config's own sweep."""
+        if self.has_cad:
+            return f"{self.out}/meshes/cad/tool.stl"
+        return self.sweep_mesh(next(iter(self.tools)))
+
+    @property
+    def tool_title(self) -> str:
+        if self.has_cad:
+            return f"tool from {Path(self.cfg['tool']['cad']['file']).name}"
+        return f"duck-foot sweep, rake {self.cfg['tool']['geometry']['rake_deg']:g} deg"
+
+    @functools.cached_property
+    def meshes(self) -> list[str]:
+        return [self.tool_mesh] if self.has_cad else [self.sweep_mesh(t) for t in self.tools]
+
+    def pass_mesh(self, condition: str) -> str:
+        """The mesh a pass uses: the CAD tool, or the sweep of its rake angle and geometry."""
+        if self.has_cad:
+            return self.tool_mesh
+        return self.sweep_mesh(tool_name(self.study, self.conditions[condition]))
+
+    def pass_config(self, condition: str) -> dict:
+        """The config of a pass's condition, its swept values in place."""
+        return condition_config(self.cfg, self.conditions[condition])
+
+    @functools.cached_property
+    def replicates(self) -> dict[str, int]:
+        """Packing seeds by name; the figures and the summary use the first."""
+        first = self.cfg["seed"]
+        return {run_name(seed=s): s for s in range(first, first + self.study["replicates"])}
+
+    @property
+    def first_replicate(self) -> str:
+        return next(iter(self.replicates))
+
+    @functools.cached_property
+    def beds(self) -> dict[str, dict]:
+        """One settled bed per packing seed and swept soil value: [bulk_density_kg_m3~R/]seed~S."""
+        return {bed_name(self.study, c, seed): {"seed": seed,
+                                                "soil": condition_config(self.cfg, c)["soil"]}
+                for c in (self.reference, *self.conditions.values())
+                for seed in self.replicates.values()}
+
+    def bed_dir(self, bed: str, step: str = "corrected") -> str:
+        return f"{self.out}/soil_bin/{bed}/{step}"
+
+    def pass_bed(self, condition: str, replicate: str) -> str:
+        """The folder of the settled bed a pass starts from."""
+        return self.bed_dir(bed_name(self.study, self.conditions[condition],
+                                     self.replicates[replicate]))
+
+    @functools.cached_property
+    def bed_packings(self) -> list[str]:
+        """The density-corrected beds' packings; the reference soil's first is reported."""
+        return [f"{self.bed_dir(bed)}/packing.json" for bed in self.beds]
+
+    def pass_dir(self, condition: str, replicate: str | None = None) -> str:
+        return f"{self.out}/passes/{condition}/{replicate or self.first_replicate}"
+
+    # ---- which passes the figures show
+    @functools.cached_property
+    def validation(self) -> str:
+        """Fig. 11: the validation pass, or the first grid condition without one."""
+        chosen = self.study.get("validation", study_conditions(self.study)[0])
+        return run_name(**{**chosen, **self.reference})
+
+    @property
+    def speed_depth_m(self) -> float:
+        """Fig. 12's depth: the grid's deepest."""
+        return max(self.study["depth_m"])
+
+    @property
+    def speed_rake_deg(self) -> float:
+        """Fig. 12's rake: the grid's nearest the tool's."""
+        own = self.cfg["tool"]["geometry"]["rake_deg"]
+        return min(self.study["rake_deg"], key=lambda r: abs(r - own))
+
+    @functools.cached_property
+    def speed_series(self) -> dict[float, str]:
+        """Fig. 12: every speed at that depth and rake."""
+        return {v: run_name(rake_deg=self.speed_rake_deg, speed_m_s=v,
+                            depth_m=self.speed_depth_m, **self.reference)
+                for v in self.study["speed_m_s"]}
+
+    @property
+    def sweep_speed_m_s(self) -> float:
+        """Fig. 15's speed (study.sweep): the grid's nearest the validation speed."""
+        speeds = self.study["speed_m_s"]
+        validation = self.study.get("validation", {}).get("speed_m_s", speeds[0])
+        return min(speeds, key=lambda v: abs(v - validation))
+
+    def condition_label(self, condition: str) -> str:
+        c = self.conditions[condition]
+        swept = "".join(f", {key} {c[key]:g}" for key in self.swept)
+        return f"rake {c['rake_deg']:g} deg, {c['speed_m_s']:g} m/s, {c['depth_m']:g} m deep{swept}"
+
+    @functools.cached_property
+    def figures(self) -> dict[str, str]:
+        names = [*FIGURE_NAMES,
+                 # draft against each swept parameter, when the study sweeps any
+                 *(["fig15_draft_sweep"] if self.study.get("sweep") else []),
+                 # c and phi against specimen size, when the config has a size study
+                 *(["size_study"] if "size_study" in self.cfg else [])]
+        return {name: f"{self.out}/figures/{name}.png" for name in names}
+
+    # ---- what the whole run delivers
+    def final_outputs(self) -> list[str]:
+        # The bin and the calibration are independent: asking for both lets them run side by
+        # side before the summary, which waits for the calibration's checkpoints.
+        return [*self.bed_packings, *(self.material(e) for e in ENGINES), *self.meshes,
+                f"{self.out}/passes/draft.csv", *self.figures.values(),
+                f"{self.out}/summary.json", f"{self.out}/report.html"]
+
+    def provenance_records(self, fits: dict[str, list[str]]) -> dict[str, str]:
+        """Provenance of every engine run by stage name; ``fits``: engine -> the fit.json of
+        each calibration iteration run."""
+        records = {}
+        for bed in self.beds:
+            records[f"fill_bin {bed}"] = f"{self.bed_dir(bed, 'fill')}/provenance.json"
+            records[f"densify_bin {bed}"] = f"{self.bed_dir(bed)}/provenance.json"
+        for engine, test in (("yade", "triaxial"), ("liggghts", "shear box")):
+            for fit in fits[engine]:
+                folder = Path(fit).parent
+                for name in self.specimens[engine]:
+                    records[f"{engine} {test} {folder.name} {name}"] = str(folder / name / "provenance.json")
+        for name in self.normal_stresses:
+            records[f"yade shear box {name}"] = f"{self.out}/shear_box/{name}/provenance.json"
+        for name in self.conditions:
+            for replicate in self.replicates:
+                records[f"pass {name} {replicate}"] = f"{self.pass_dir(name, replicate)}/provenance.json"
+        return records
+
+    def analysis_files(self) -> dict[str, str]:
+        """The study's tables that both the summary and the report read."""
+        return {"drafts": f"{self.out}/passes/draft.csv",
+                "fit": f"{self.out}/analysis/draft_fit.json",
+                "effects": f"{self.out}/analysis/effects.json",
+                "measured_summary": f"{self.out}/analysis/measured_comparison.json"}
+
+    def summary_inputs(self, fits: dict[str, list[str]]) -> dict[str, str]:
+        """The summary's named inputs; ``analysis.summary`` reads them by these names."""
+        return {"packing": self.bed_packings[0],
+                "yade_material": self.material("yade"),
+                "liggghts_material": self.material("liggghts"),
+                "shear_fit": f"{self.out}/shear_box/fit.json",
+                **self.analysis_files(), **self._figure_inputs(), **self.size_study_outputs,
+                **{PROVENANCE + stage: path for stage, path in self.provenance_records(fits).items()}}
+
+    def report_inputs(self) -> dict[str, str]:
+        """The report's named inputs; ``analysis.report`` reads them by these names."""
+        return {"summary": f"{self.out}/summary.json",
+                **{f"history_{e}": f"{self.out}/calibration/{e}/history.csv" for e in ENGINES},
+                **{f"material_{e}": self.material(e) for e in ENGINES},
+                **self.analysis_files(),
+                "analytic": f"{self.out}/analysis/analytic_comparison.csv",
+                "measured": f"{self.out}/analysis/measured_comparison.csv",
+                **self._figure_inputs(), **self.size_study_outputs}
+
+    def _figure_inputs(self) -> dict[str, str]:
+        return {FIGURE + name: path for name, path in self.figures.items()}
+
+    def wildcard_constraints(self) -> dict[str, str]:
+        return {
+            "specimen": _alternatives(n for runs in self.specimen_info.values() for n in runs),
+            "box_run": _alternatives(self.box_runs),
+            "size_test": "|".join(TESTS),
+            "particles": r"\d+",
+            "iteration": r"\d+",
+            "engine": "|".join(ENGINES),
+            "tool": _alternatives(self.tools),
+            "condition": _alternatives(self.conditions),
+            "bed": "fill|corrected",
+            "soil": _alternatives(self.beds),
+            "replicate": "|".join(self.replicates),
+        }

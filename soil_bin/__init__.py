@@ -1,0 +1,1 @@
+"""The soil bin: fill a bed, correct its density, measure it, render a pass of the tool."""

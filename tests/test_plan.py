@@ -1,0 +1,130 @@
+"""The workflow's plan, without Snakemake: which runs a config makes and where their files go."""
+
+from __future__ import annotations
+
+import copy
+import re
+
+import pytest
+
+from dempipe.config import validate_config
+from dempipe.plan import FIGURE, PROVENANCE, Plan, prefixed
+
+
+@pytest.fixture
+def quick_raw(quick) -> dict:
+    return copy.deepcopy(quick)
+
+
+def plan_of(raw: dict) -> Plan:
+    return Plan.from_config(validate_config(raw), out="results/x")
+
+
+def test_the_grid_and_the_validation_pass(quick):
+    plan = Plan.from_config(quick, out="results/quick")
+    study = quick["study"]
+    grid = len(study["rake_deg"]) * len(study["speed_m_s"]) * len(study["depth_m"])
+    assert len(plan.conditions) in (grid, grid + 1)
+    assert plan.validation in plan.conditions
+    # Fig. 12's passes are passes the study makes, at its deepest grid depth
+    assert set(plan.speed_series.values()) <= set(plan.conditions)
+    assert {plan.conditions[c]["depth_m"] for c in plan.speed_series.values()} == {max(study["depth_m"])}
+
+
+def test_every_pass_has_its_mesh_and_its_bed(quick_raw):
+    quick_raw["study"]["replicates"] = 3
+    plan = plan_of(quick_raw)
+    beds = {plan.bed_dir(bed) for bed in plan.beds}
+    for condition in plan.conditions:
+        assert plan.pass_mesh(condition) in plan.meshes
+        for replicate in plan.replicates:
+            assert plan.pass_bed(condition, replicate) in beds
+    assert len(plan.beds) == 3 and len(plan.bed_packings) == 3
+    assert plan.tool_mesh in plan.meshes
+
+
+def test_a_sweep_multiplies_only_what_it_changes(quick_raw):
+    quick_raw["study"]["sweep"] = {"tool.geometry.wing_span_m": [0.2, 0.3],
+                                   "contact.tool_friction": [0.3, 0.6],
+                                   "soil.bulk_density_kg_m3": [1800, 1850]}
+    plan = plan_of(quick_raw)
+    rakes = quick_raw["study"]["rake_deg"]
+    assert len(plan.conditions) == 4 * 8
+    # a mesh per rake and span, plus the config's own tool at the first span
+    assert len(plan.meshes) == len(rakes) * 2 + (quick_raw["tool"]["geometry"]["rake_deg"] not in rakes)
+    assert {bed["soil"]["bulk_density_kg_m3"] for bed in plan.beds.values()} == {1800, 1850}
+    assert len(plan.beds) == 2
+    assert "fig15_draft_sweep" in plan.figures
+    # a pass's config carries its swept values
+    name = next(c for c in plan.conditions if "tool_friction~0.6" in c and "wing_span_m~0.3" in c)
+    config = plan.pass_config(name)
+    assert config["contact"]["tool_friction"] == 0.6 and config["tool"]["geometry"]["wing_span_m"] == 0.3
+
+
+def test_a_cad_tool_is_the_only_mesh(quick_raw):
+    # the plan does not open the file (validation checks that it exists)
+    quick_raw["tool"]["cad"] = {"file": "cad/tool.stl", "scale": 1.0}
+    plan = Plan.from_config(quick_raw, out="results/x")
+    assert plan.meshes == [plan.tool_mesh] and plan.tool_mesh.endswith("meshes/cad/tool.stl")
+    assert {plan.pass_mesh(c) for c in plan.conditions} == {plan.tool_mesh}
+    assert plan.tool_title == "tool from tool.stl"
+
+
+def test_specimens_are_every_stress_at_every_seed(quick):
+    plan = Plan.from_config(quick, out="results/quick")
+    per_stress = quick["calibration"]["specimens_per_stress"]
+    stresses = {"yade": quick["triaxial"]["confining_pressures_pa"],
+                "liggghts": quick["shear_box"]["normal_stresses_pa"]}
+    for engine, values in stresses.items():
+        runs = plan.specimens[engine]
+        assert len(runs) == len(values) * per_stress
+        assert sorted({info["stress"] for info in runs.values()}) == sorted(values)
+        files = plan.specimen_files(engine, 2, "x.txt")
+        assert all(path.startswith("results/quick/calibration/" + engine + "/iter2/") for path in files.values())
+    assert set(plan.first_specimen.values()) <= set(plan.specimens["yade"]) | set(plan.specimens["liggghts"])
+    assert plan.previous_fits("yade", 2) == ["results/quick/calibration/yade/iter0/fit.json",
+                                             "results/quick/calibration/yade/iter1/fit.json"]
+
+
+def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
+    assert Plan.from_config(validate_config(copy.deepcopy(quick_raw)), out="r").size_fits == []
+    quick_raw["size_study"] = {"particle_factors": [0.5, 1, 2]}
+    plan = plan_of(quick_raw)
+    own = quick_raw["triaxial"]["specimen_particles"]
+    # the factor-1 triaxial runs are the calibration's iteration 0, not a second set
+    assert set(plan.size_specimens["yade_triaxial"][own]) == set(plan.specimens["yade"])
+    assert len(plan.size_fits) == 3 * 3
+    runs = plan.size_runs("yade_shear_box", 2 * quick_raw["shear_box"]["specimen_particles"])
+    assert all(path.startswith("results/x/shear_box/start/particles~") for _, path in runs)
+    starts = {name.removeprefix("start/") for name in plan.box_runs if name.startswith("start/")}
+    assert starts == {name for runs in plan.size_specimens["yade_shear_box"].values() for name in runs}
+    assert plan.box_micro("start/sigma_n_pa~1000/seed~1").endswith("yade/iter0/micro.json")
+    assert plan.box_micro("sigma_n_pa~1000").endswith("yade/material.json")
+    assert "size_study" in plan.figures and set(plan.size_study_outputs) <= set(plan.report_inputs())
+
+
+def test_summary_inputs_name_every_run_and_figure_once(quick):
+    plan = Plan.from_config(quick, out="results/quick")
+    fits = {"yade": ["results/quick/calibration/yade/iter0/fit.json",
+                     "results/quick/calibration/yade/iter1/fit.json"],
+            "liggghts": ["results/quick/calibration/liggghts/iter0/fit.json"]}
+    inputs = plan.summary_inputs(fits)
+    provenance = prefixed(inputs, PROVENANCE)
+    passes = [k for k in provenance if k.startswith("pass ")]
+    assert len(passes) == len(plan.conditions) * len(plan.replicates)
+    triaxial = [k for k in provenance if k.startswith("yade triaxial ")]
+    assert len(triaxial) == 2 * len(plan.specimens["yade"])
+    assert prefixed(inputs, FIGURE) == plan.figures == prefixed(plan.report_inputs(), FIGURE)
+    # one path per name: nothing planned twice under two names
+    assert len(set(inputs.values())) == len(inputs)
+
+
+def test_wildcard_constraints_match_the_planned_names_only(quick):
+    plan = Plan.from_config(quick, out="results/quick")
+    constraints = plan.wildcard_constraints()
+    for wildcard, names in (("condition", plan.conditions), ("replicate", plan.replicates),
+                            ("tool", plan.tools), ("soil", plan.beds)):
+        for name in names:
+            assert re.fullmatch(constraints[wildcard], name), (wildcard, name)
+    assert not re.fullmatch(constraints["condition"], "rake_deg~99/speed_m_s~3/depth_m~0.14")
+    assert not re.fullmatch(constraints["replicate"], "seed~99")
