@@ -4,25 +4,33 @@ Snakemake's ``run:`` blocks print to the terminal of whoever started the workflo
 file that nothing writes tells a user on a cluster nothing. Inside ``job_log(path)`` the
 job's printed output and warnings go to its log, with when it started, how long it took
 and, if it failed, the traceback, which is raised on unchanged.
+
+Redirecting output and warnings changes the process's global state, and Snakemake runs local
+jobs in threads of its main process (on SLURM, every localrule): job logs therefore take turns
+within a process, or one job would restore another's closed log as sys.stdout and as the
+warnings hook, and the scheduler's next warning would crash the run.
 """
 
 from __future__ import annotations
 
 import contextlib
 import logging
+import threading
 import time
 import traceback
 import warnings
 from datetime import datetime, timezone
 from pathlib import Path
 
+_ONE_AT_A_TIME = threading.RLock()
+
 
 @contextlib.contextmanager
 def job_log(path, name: str = "job"):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    started = time.monotonic()
-    with open(path, "w", encoding="utf-8") as log:
+    with _ONE_AT_A_TIME, open(path, "w", encoding="utf-8") as log:
+        started = time.monotonic()
         log.write(f"{name} started {datetime.now(timezone.utc).isoformat(timespec='seconds')}\n")
         log.flush()
         handler = logging.StreamHandler(log)

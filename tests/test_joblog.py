@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import sys
+import threading
 import warnings
 
 import pytest
@@ -29,3 +31,29 @@ def test_a_failure_is_logged_and_raised_unchanged(tmp_path):
     text = path.read_text()
     assert "Traceback" in text and "KeyError: 'speed_m_s'" in text
     assert "pass_draft FAILED after" in text and "done in" not in text
+
+
+def test_jobs_in_threads_leave_the_process_as_they_found_it(tmp_path):
+    # Snakemake runs local jobs in threads of its main process (on SLURM, every localrule):
+    # two overlapping job logs must not leave one's closed file behind as sys.stdout or as
+    # the warnings hook, where the scheduler's next warning would crash the run.
+    original_stdout, original_hook = sys.stdout, warnings.showwarning
+    entered = {"a": threading.Event(), "b": threading.Event()}
+    release = {"a": threading.Event(), "b": threading.Event()}
+
+    def job(name):
+        with job_log(tmp_path / f"{name}.log", name):
+            entered[name].set()
+            release[name].wait(10)
+
+    first = threading.Thread(target=job, args=("a",))
+    first.start()
+    assert entered["a"].wait(10)
+    second = threading.Thread(target=job, args=("b",))
+    second.start()
+    entered["b"].wait(0.5)  # b is inside too unless job logs take turns
+    release["a"].set()
+    first.join(10)
+    release["b"].set()
+    second.join(10)
+    assert sys.stdout is original_stdout and warnings.showwarning is original_hook
