@@ -148,6 +148,7 @@ def pool_replicates(passes: pd.DataFrame, swept=()) -> pd.DataFrame:
             "samples": int(group.samples.sum()),
             "replicates": n,
             "tool_width_m": float(group.tool_width_m.iloc[0]),
+            "spheres_per_tool_width": float(group.spheres_per_tool_width.iloc[0]),
         })
     return pd.DataFrame(rows).sort_values(["depth_m", "rake_deg", "speed_m_s", *swept],
                                           ignore_index=True)
@@ -163,12 +164,13 @@ def tabulate_drafts(summary_paths, table_path, passes_path, swept=()) -> pd.Data
     return table
 
 
-def write_pass_draft(force_path, placed_stl, out_json, *, condition: dict,
-                     bin_length: float) -> dict:
-    """One pass's draft summary (``tool.json`` beside it): the condition, the tool's width and
-    the steady draft with its interval."""
+def write_pass_draft(force_path, placed_stl, out_json, *, condition: dict, bin_length: float,
+                     sphere_diameter: float) -> dict:
+    """One pass's draft summary (``tool.json`` beside it): the condition, the tool's width (in
+    metres and in mean sphere diameters) and the steady draft with its interval."""
     placement = read_json(metadata_path(placed_stl))
     summary = {**condition, "tool_width_m": placement["width_m"],
+               "spheres_per_tool_width": placement["width_m"] / sphere_diameter,
                **summarise_draft(read_force_series(force_path), tool_length=placement["length_m"],
                                  depth=condition["depth_m"], bin_length=bin_length)}
     write_json(out_json, summary)

@@ -192,10 +192,13 @@ def plot_draft_sweep(drafts_path, out, *, reference: dict, rake: float, speed: f
     fig, axes = plt.subplots(1, len(reference), figsize=(5 * len(reference), 4.5), squeeze=False)
     for ax, key in zip(axes[0], reference):
         rows = reference_rows(drafts, {k: v for k, v in reference.items() if k != key})
+        # the spheres' size reads as how many span the tool
+        x = "spheres_per_tool_width" if key == "radius_scale" else key
         for depth, by_depth in rows.groupby("depth_m"):
-            by_depth = by_depth.sort_values(key)
-            ax.errorbar(by_depth[key], by_depth.draft_mean_n, yerr=by_depth.draft_ci95_n,
+            by_depth = by_depth.sort_values(x)
+            ax.errorbar(by_depth[x], by_depth.draft_mean_n, yerr=by_depth.draft_ci95_n,
                         marker="o", capsize=3, label=f"{depth:g} m deep")
-        ax.set(xlabel=key, ylabel="draft force (N)", title=f"rake {rake:g} deg, {speed:g} m/s")
+        ax.set(xlabel="mean sphere diameters across the tool" if x != key else key,
+               ylabel="draft force (N)", title=f"rake {rake:g} deg, {speed:g} m/s")
         ax.legend(fontsize=8)
     write_figure(fig, out)

@@ -126,9 +126,10 @@ def _effects_section(effects: dict) -> dict:
     return _section("Does rake matter? Effects on draft with their 95 % intervals", *parts)
 
 
-def build_report(inputs: Mapping[str, str], *, config_path, captions: dict[str, str]) -> str:
+def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
     """The page as a string. ``inputs`` are the report rule's named inputs
-    (``dempipe.plan.Plan.report_inputs``); ``captions``: figure name -> caption."""
+    (``dempipe.plan.Plan.report_inputs`` and the config file); ``captions``: figure name ->
+    caption."""
     summary = read_json(inputs["summary"])
     calibration = summary["calibration"]
     fit = read_json(inputs["fit"])
@@ -193,7 +194,7 @@ def build_report(inputs: Mapping[str, str], *, config_path, captions: dict[str, 
         _section("Provenance: engines, seeds, run times",
                  _table(pd.DataFrame([{"engine": k, "version": v} for k, v in summary["engines"].items()])),
                  _table(performance)),
-        _section("Configuration", _pre(Path(config_path).read_text())),
+        _section("Configuration", _pre(Path(inputs["config_file"]).read_text())),
         _section("Summary (summary.json)", _pre(json.dumps(summary, indent=1))),
     ]
     return PAGE.get_template("report.html.j2").render(config=summary["config"], sections=sections)

@@ -91,6 +91,9 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, swept_columns=
             "shear_box_cohesion_pa": shear["cohesion_pa"],
             "shear_box_friction_angle_deg": shear["friction_angle_deg"],
             "test_agreement": virtual_test_agreement(material, liggghts, shear),
+            # the shared calibration folders (results/calibrations/<engine>/<key>/) used
+            "calibration_keys": {engine: os.path.basename(os.path.dirname(inputs[f"{engine}_material"]))
+                                 for engine in ("yade", "liggghts")},
         },
         "passes": pd.read_csv(inputs["drafts"])[[
             *GRID, *swept_columns, "draft_mean_n", "draft_ci95_n",

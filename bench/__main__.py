@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 from analysis.draft import read_force_series, summarise_draft
+from bench.dag_cost import dag_cost
 from calibration.materials import initial_micro, yade_material
 from calibration.triaxial import triaxial_context
 from dempipe.atomic import read_json, write_json, write_text
@@ -181,7 +182,7 @@ def pass_overhead(config_path: Path, out: Path, repeats: int) -> dict:
 
 
 def _dag(config_path: Path, folder: Path, cores: int) -> float:
-    """Wall time of one whole DAG from an empty results folder."""
+    """Wall time of one whole DAG from an empty results folder (its log: ``dag_log``)."""
     folder.mkdir(parents=True, exist_ok=True)
     shutil.rmtree(folder / "results", ignore_errors=True)
     shutil.rmtree(folder / ".snakemake", ignore_errors=True)
@@ -196,6 +197,11 @@ def _dag(config_path: Path, folder: Path, cores: int) -> float:
     if done.returncode != 0:
         raise RuntimeError(f"the {config_path.stem} DAG failed:\n{done.stderr[-3000:]}")
     return wall
+
+
+def dag_log(folder: Path) -> str:
+    """Snakemake's log of the latest DAG run in ``folder``."""
+    return max((folder / ".snakemake" / "log").glob("*.snakemake.log")).read_text()
 
 
 def restart_reuse(results: Path) -> dict:
@@ -221,18 +227,35 @@ def workflow_times(out: Path, with_paper: bool) -> dict:
     quick_results = out / "quick_cores2" / "results" / "quick"
     result = {"quick_cores2_s": two, "quick_cores1_s": one, "speedup_cores2": one / two,
               "quick_target_s": QUICK_TARGET_S, "restart_reuse": restart_reuse(quick_results),
+              "quick_dag_cost": dag_cost(dag_log(out / "quick_cores2")),
               "calibration_cost": read_json(quick_results / "summary.json")["calibration_cost"]}
     if with_paper:
         paper = _dag(ROOT / "config" / "paper.yaml", out / "paper_cores2", 2)
         paper_results = out / "paper_cores2" / "results" / "paper"
         result.update(paper_cores2_s=paper, paper_target_s=PAPER_TARGET_S,
                       paper_restart_reuse=restart_reuse(paper_results),
+                      paper_dag_cost=dag_cost(dag_log(out / "paper_cores2")),
                       paper_calibration_cost=read_json(paper_results / "summary.json")["calibration_cost"])
     return result
 
 
 # Targets with three specimens per stress in both calibrations (the soil issue's budget)
 QUICK_TARGET_S, PAPER_TARGET_S, PAPER_CALIBRATION_TARGET_S = 360.0, 4500.0, 2400.0
+# all jobs' wall time over the engine jobs' alone: bookkeeping at most a tenth of the engines
+JOB_RATIO_TARGET = 1.10
+
+
+def dag_cost_rows(case: str, cost: dict, target=None) -> list:
+    ratio = cost["job_to_engine_ratio"]
+    return [
+        (f"{case} DAG: all {cost['jobs']} jobs' wall time / the {cost['engine_jobs']} engine "
+         f"jobs' ({cost['job_s']:.0f} s / {cost['engine_job_s']:.0f} s; other jobs "
+         f"{cost['bookkeeping_job_mean_s']:.1f} s each)", f"{ratio:.3f}",
+         f"<= {target:.2f}" if target else "reported", ratio <= target if target else True),
+        (f"{case} DAG: wall time / critical path ({cost['wall_s']:.0f} s / "
+         f"{cost['critical_path_s']:.0f} s; cores busy {100 * cost['core_utilisation']:.0f} %)",
+         f"{cost['wall_to_critical_path_ratio']:.2f}", "reported", True),
+    ]
 
 
 def calibration_rows(case: str, cost: dict, target_s=None) -> list:
@@ -279,6 +302,7 @@ def workflow_rows(flow: dict) -> list:
          "per pass", f"{reuse['one_bed_grid_s']:.0f} s / {reuse['bed_per_pass_grid_s']:.0f} s "
          f"(saves {100 * reuse['saving_fraction']:.0f} %)", "saves", reuse["saving_fraction"] > 0),
         *calibration_rows("quick", flow["calibration_cost"]),
+        *dag_cost_rows("quick", flow["quick_dag_cost"]),
     ]
     if "paper_cores2_s" in flow:
         paper_reuse = flow["paper_restart_reuse"]
@@ -290,6 +314,7 @@ def workflow_rows(flow: dict) -> list:
              f"{paper_reuse['one_bed_grid_s']:.0f} s / {paper_reuse['bed_per_pass_grid_s']:.0f} s "
              f"(saves {100 * paper_reuse['saving_fraction']:.0f} %)", "saves",
              paper_reuse["saving_fraction"] > 0),
+            *dag_cost_rows("paper", flow["paper_dag_cost"], JOB_RATIO_TARGET),
         ]
     return rows
 

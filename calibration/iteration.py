@@ -1,6 +1,6 @@
 """One calibration iteration on disk: micro.json -> runs -> strength.csv -> fit.json.
 
-Folder ``calibration/<engine>/iter{n}/`` holds everything of iteration n, so a calibration
+Folder ``results/calibrations/<engine>/<key>/iter{n}/`` holds everything of iteration n, so a calibration
 resumes from where it stopped and its history can be rebuilt from the files alone. One loop
 serves both engines; only the virtual test differs: YADE's triaxial tests (Mohr circles and
 their envelope) or LIGGGHTS's direct shear box (peak shear stress against normal stress).

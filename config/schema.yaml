@@ -34,6 +34,16 @@ properties:
         type: number
         minimum: 500
         maximum: 20000
+      radius_scale:
+        description: >-
+          Scales the soil bin's spheres (the bin and the tool stay): radii and both contact
+          stiffnesses times this factor, a fixed time step too (dempipe.contact.scaled_spheres;
+          docs/physics.md). The calibration's specimens keep the radii above. Swept
+          (study.sweep) it measures what the spheres' coarseness costs.
+        type: number
+        minimum: 0.25
+        maximum: 2
+        default: 1.0
 
   contact:
     description: >-
@@ -440,8 +450,8 @@ properties:
           More swept parameters, each crossed with the grid and the validation condition: a
           key path of this config and its values, each held to that key's own bounds. Output
           folders and draft-table columns are named by the path's last part
-          (wing_span_m~0.25). A tool-geometry key makes a mesh per value, a soil key a settled
-          bed per value, the tool friction only more passes. The soil's strength (c, phi) is
+          (wing_span_m~0.25). A tool-geometry key makes a mesh per value, a soil or particles
+          key a settled bed per value, the tool friction and the time step only more passes. The soil's strength (c, phi) is
           calibrated, not swept: give one config per soil (calibration.target.soil_type).
         type: object
         additionalProperties: false
@@ -463,6 +473,8 @@ properties:
           tool.geometry.shank_rake_deg: *swept
           contact.tool_friction: *swept
           soil.bulk_density_kg_m3: *swept
+          particles.radius_scale: *swept
+          fill.timestep_s: *swept
       validation:
         type: object
         additionalProperties: false

@@ -29,6 +29,25 @@ import math
 import numpy as np
 
 
+def scaled_spheres(particles: dict, contact_cfg: dict, fill: dict) -> tuple[dict, dict, dict]:
+    """The bin's spheres at ``particles["radius_scale"]`` = s, which then reads 1.
+
+    Radii times s and both stiffnesses times s keep k / r, so the contacts' stiffness per
+    unit area and the bulk stiffness stay; the hysteresis model's plastic range is a fraction
+    of 2 R*, so a contact's pull-off force goes as k R* ~ s^2, like the area it stands for:
+    its cohesion (a stress) stays, and so does friction. Mass goes as s^3 and the contact
+    duration sqrt(m / k) as s, so a fixed time step is scaled by s (the automatic one follows).
+    """
+    s = particles.get("radius_scale", 1.0)
+    particles = {**particles, "radius_min_m": s * particles["radius_min_m"],
+                 "radius_max_m": s * particles["radius_max_m"], "radius_scale": 1.0}
+    contact_cfg = {**contact_cfg, "normal_stiffness_n_m": s * contact_cfg["normal_stiffness_n_m"],
+                   "shear_stiffness_n_m": s * contact_cfg["shear_stiffness_n_m"]}
+    if "timestep_s" in fill:
+        fill = {**fill, "timestep_s": s * fill["timestep_s"]}
+    return particles, contact_cfg, fill
+
+
 def radius_classes(radius_min: float, radius_max: float, classes: int) -> list[float]:
     """Radii of the discrete size classes, evenly spaced from the smallest to the largest."""
     if classes == 1:

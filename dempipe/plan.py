@@ -9,13 +9,17 @@ the plan is tested without Snakemake. Runs are named by the parameters that make
 from __future__ import annotations
 
 import functools
+import hashlib
+import json
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from dempipe.config import study_values
+from dempipe.contact import mean_radius
 from dempipe.naming import run_name
-from dempipe.sweep import bed_name, condition_config, reference, study_conditions, tool_name
+from dempipe.sweep import (bed_config, bed_name, condition_config, reference, study_conditions,
+                           tool_name)
 
 ENGINES = ("yade", "liggghts")
 # virtual test -> (engine, config section, its stresses' key, the stress's run-name key)
@@ -28,6 +32,13 @@ TESTS = {
 CALIBRATION_TESTS = {"yade": "yade_triaxial", "liggghts": "liggghts_shear_box"}
 SPECIMEN_RESULT = {"yade_triaxial": "summary.json", "liggghts_shear_box": "shear.txt",
                    "yade_shear_box": "shear.csv"}
+# What each engine's calibration depends on: two configs that agree on these (and on the
+# resolved target) share one calibration, made once under results/calibrations/.
+CALIBRATION_SECTIONS = {
+    "yade": ("seed", "particles", "contact", "bond", "triaxial", "calibration"),
+    "liggghts": ("seed", "particles", "contact", "liggghts_soil", "shear_box", "fill", "calibration"),
+}
+CALIBRATIONS = "results/calibrations"
 FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
                 "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",
                 "fig10_force_network", "fig11_draft_validation", "fig12_draft_speeds",
@@ -70,20 +81,29 @@ def sized(section: dict, specimen: dict) -> dict:
     return {**section, "specimen_particles": specimen["particles"]}
 
 
+def calibration_key(config: dict, engine: str, target: dict) -> str:
+    """12 hex digits of the SHA-256 of what the engine's calibration depends on."""
+    basis = {key: config[key] for key in CALIBRATION_SECTIONS[engine] if key in config}
+    text = json.dumps({**basis, "target": target}, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+
 def _alternatives(names) -> str:
     return "|".join(re.escape(name) for name in names)
 
 
 @dataclass(frozen=True)
 class Plan:
-    """The runs of one config, with outputs under ``out``."""
+    """The runs of one config, with outputs under ``out``; ``target``: the calibration
+    target resolved (``calibration.targets.resolve_target``)."""
 
     cfg: dict
     out: str
+    target: dict = field(default_factory=dict)
 
     @classmethod
-    def from_config(cls, cfg: dict, *, out: str) -> Plan:
-        return cls(cfg, out)
+    def from_config(cls, cfg: dict, *, out: str, target: dict | None = None) -> Plan:
+        return cls(cfg, out, target or {})
 
     # ---- calibration: specimens of the virtual tests
     @functools.cached_property
@@ -104,6 +124,17 @@ class Plan:
         """Stress name -> its first seed's specimen, the one the figures show."""
         seed = run_name(seed=self.cfg["seed"])
         return {name: f"{name}/{seed}" for name in (*self.pressures, *self.normal_stresses)}
+
+    @property
+    def shown_curves(self) -> list[str]:
+        """Fig. 6's triaxial curves (first seed at each pressure), inside an iteration folder."""
+        return [f"{self.first_specimen[name]}/curve.csv" for name in self.pressures]
+
+    @property
+    def shown_specimen_files(self) -> list[str]:
+        """Fig. 7's specimen, at the highest pressure (the most bonds break there)."""
+        specimen = self.first_specimen[list(self.pressures)[-1]]
+        return [f"{specimen}/spheres.csv", f"{specimen}/bonds.csv"]
 
     @functools.cached_property
     def size_specimens(self) -> dict[str, dict[int, dict[str, dict]]]:
@@ -132,8 +163,12 @@ class Plan:
                   for name, info in runs.items()}
         return {**checks, **starts}
 
+    def calibration_key(self, engine: str) -> str:
+        return calibration_key(self.cfg, engine, self.target)
+
     def calibration_dir(self, engine: str) -> str:
-        return f"{self.out}/calibration/{engine}"
+        """Shared by every config with the same calibration key: made once, reused."""
+        return f"{CALIBRATIONS}/{engine}/{self.calibration_key(engine)}"
 
     def material(self, engine: str) -> str:
         return f"{self.calibration_dir(engine)}/material.json"
@@ -265,6 +300,12 @@ class Plan:
         """The config of a pass's condition, its swept values in place."""
         return condition_config(self.cfg, self.conditions[condition])
 
+    def mean_diameter_m(self, condition: str) -> float:
+        """The bin's mean sphere diameter in a pass of ``condition`` (radius_scale applied)."""
+        particles = self.pass_config(condition)["particles"]
+        return 2 * mean_radius(particles["radius_min_m"], particles["radius_max_m"],
+                               particles["size_classes"])
+
     @functools.cached_property
     def replicates(self) -> dict[str, int]:
         """Packing seeds by name; the figures and the summary use the first."""
@@ -277,9 +318,9 @@ class Plan:
 
     @functools.cached_property
     def beds(self) -> dict[str, dict]:
-        """One settled bed per packing seed and swept soil value: [bulk_density_kg_m3~R/]seed~S."""
-        return {bed_name(self.study, c, seed): {"seed": seed,
-                                                "soil": condition_config(self.cfg, c)["soil"]}
+        """One settled bed per packing seed and swept soil or particles value, with the config
+        it is settled with: [bulk_density_kg_m3~R/]seed~S."""
+        return {bed_name(self.study, c, seed): {"seed": seed, "config": bed_config(self.cfg, c)}
                 for c in (self.reference, *self.conditions.values())
                 for seed in self.replicates.values()}
 
@@ -391,7 +432,7 @@ class Plan:
     def report_inputs(self) -> dict[str, str]:
         """The report's named inputs; ``analysis.report`` reads them by these names."""
         return {"summary": f"{self.out}/summary.json",
-                **{f"history_{e}": f"{self.out}/calibration/{e}/history.csv" for e in ENGINES},
+                **{f"history_{e}": f"{self.calibration_dir(e)}/history.csv" for e in ENGINES},
                 **{f"material_{e}": self.material(e) for e in ENGINES},
                 **self.analysis_files(),
                 "analytic": f"{self.out}/analysis/analytic_comparison.csv",
@@ -409,6 +450,7 @@ class Plan:
             "particles": r"\d+",
             "iteration": r"\d+",
             "engine": "|".join(ENGINES),
+            "calibration_key": "[0-9a-f]{12}",
             "tool": _alternatives(self.tools),
             "condition": _alternatives(self.conditions),
             "bed": "fill|corrected",

@@ -4,8 +4,8 @@ swept parameter (``study.sweep``), each crossed with all of them.
 A swept parameter is named in the config by its dotted key path (``tool.geometry.wing_span_m``)
 and in output folders and table columns by the path's last part (``wing_span_m~0.25``). Where
 its key path starts says which outputs it changes, so that only those are made once per value:
-a tool-geometry key gives a mesh per value, a soil key a settled bed per value, any other key
-(the soil-tool friction) only the passes.
+a tool-geometry key gives a mesh per value, a soil or particles key a settled bed per value,
+any other key (the soil-tool friction, the time step) only the passes.
 """
 
 from __future__ import annotations
@@ -13,11 +13,13 @@ from __future__ import annotations
 import copy
 import itertools
 
+from dempipe.contact import scaled_spheres
 from dempipe.naming import run_name
 
 GRID = ("rake_deg", "speed_m_s", "depth_m")
 TOOL_PREFIX = "tool.geometry."
-SOIL_PREFIX = "soil."
+# keys that change the settled bed: one bed per value
+BED_PREFIXES = ("soil.", "particles.")
 
 
 def label(path: str) -> str:
@@ -55,13 +57,29 @@ def reference(study: dict) -> dict:
     return {label(path): values[0] for path, values in study.get("sweep", {}).items()}
 
 
+def _in_bin(config: dict) -> dict:
+    """The config as the bin's engines run it: its spheres scaled (contact.scaled_spheres)."""
+    config = copy.deepcopy(config)
+    config["particles"], config["contact"], config["fill"] = scaled_spheres(
+        config["particles"], config["contact"], config["fill"])
+    return config
+
+
 def condition_config(config: dict, condition: dict) -> dict:
     """The config a pass of ``condition`` runs with: its swept values in place."""
-    return with_values(config, {path: condition[label(path)]
-                                for path in config["study"].get("sweep", {})})
+    return _in_bin(with_values(config, {path: condition[label(path)]
+                                        for path in config["study"].get("sweep", {})}))
 
 
-def _labels(study: dict, prefix: str) -> list[str]:
+def bed_config(config: dict, condition: dict) -> dict:
+    """The config the bed of a condition's pass is settled with: its swept soil and particle
+    values in place, the others (which only the passes use) not."""
+    return _in_bin(with_values(config, {path: condition[label(path)]
+                                        for path in config["study"].get("sweep", {})
+                                        if path.startswith(BED_PREFIXES)}))
+
+
+def _labels(study: dict, prefix) -> list[str]:
     return [label(path) for path in study.get("sweep", {}) if path.startswith(prefix)]
 
 
@@ -73,4 +91,4 @@ def tool_name(study: dict, condition: dict) -> str:
 
 def bed_name(study: dict, condition: dict, seed: int) -> str:
     """The settled bed a condition's pass of this packing seed starts from."""
-    return run_name(**{key: condition[key] for key in _labels(study, SOIL_PREFIX)}, seed=seed)
+    return run_name(**{key: condition[key] for key in _labels(study, BED_PREFIXES)}, seed=seed)

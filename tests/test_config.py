@@ -7,6 +7,7 @@ import math
 import pytest
 import yaml
 
+from dempipe import contact
 from dempipe.config import ConfigError, config_name, load_config, load_schema, validate_config
 from tests.conftest import ROOT
 
@@ -306,3 +307,13 @@ def test_the_config_reference_in_docs_is_current():
 
     assert (ROOT / "docs" / "config.md").read_text() == reference(load_schema()), (
         "docs/config.md is stale: .venv/bin/python -m dempipe.config_reference > docs/config.md")
+
+
+@pytest.mark.parametrize("name", ["convergence", "convergence_quick"])
+def test_the_convergence_configs_step_at_the_automatic_step_and_half_of_it(name):
+    config = load_config(ROOT / "config" / f"{name}.yaml")
+    steps = config["study"]["sweep"]["fill.timestep_s"]
+    automatic = contact.liggghts_timestep(config["particles"], config["contact"],
+                                          config["fill"]["timestep_safety"])
+    assert steps == pytest.approx([automatic, automatic / 2], rel=1e-6)
+    assert config["study"]["sweep"]["particles.radius_scale"] == [1.0, 0.75, 0.5]

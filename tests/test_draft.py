@@ -6,8 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.draft import (DraftError, batch_means_ci95, read_force_series, steady_window,
-                            summarise_draft)
+from analysis.draft import (DraftError, batch_means_ci95, pool_replicates, read_force_series,
+                            steady_window, summarise_draft)
 
 
 def synthetic_series(mean_draft=800.0, noise=150.0, seed=0, length=2.0, speed=3.0):
@@ -103,3 +103,26 @@ def test_force_file_round_trip_and_bad_header(tmp_path):
     bad.write_text("# time x f\n1 2 3\n")
     with pytest.raises(DraftError, match="expected columns"):
         read_force_series(bad)
+
+
+def test_replicates_pool_into_one_row_with_a_t_interval_from_their_spread():
+    # SYNTHETIC per-pass rows: three beds at one condition, one bed at another
+    def row(rake, seed, mean, ci):
+        return {"rake_deg": rake, "speed_m_s": 3.0, "depth_m": 0.14, "seed": seed,
+                "draft_mean_n": mean, "draft_std_n": 50.0, "draft_ci95_n": ci,
+                "vertical_mean_n": -10.0, "side_mean_n": 1.0, "samples": 200,
+                "tool_width_m": 0.3, "spheres_per_tool_width": 4.8}
+    passes = pd.DataFrame([row(10, 1, 1000.0, 80.0), row(10, 2, 1100.0, 90.0),
+                           row(10, 3, 1300.0, 70.0), row(25, 1, 1500.0, 120.0)])
+    pooled = pool_replicates(passes).set_index("rake_deg")
+    three = pooled.loc[10]
+    assert three.replicates == 3 and three.samples == 600
+    assert three.draft_mean_n == pytest.approx(1133.333, abs=1e-3)
+    # t(0.975, 2) = 4.303 times the standard error of the three means
+    spread = np.std([1000.0, 1100.0, 1300.0], ddof=1)
+    assert three.draft_ci95_n == pytest.approx(4.303 * spread / np.sqrt(3), rel=1e-3)
+    # within-pass and between-bed spread add
+    assert three.draft_std_n == pytest.approx(np.sqrt(50.0**2 + spread**2))
+    # one bed keeps its own pass's interval
+    assert pooled.loc[25].replicates == 1 and pooled.loc[25].draft_ci95_n == 120.0
+    assert pooled.loc[25].spheres_per_tool_width == 4.8

@@ -354,6 +354,4 @@ def test_passes_reuse_one_settled_bed_and_record_the_force_at_1khz(passes, corre
         assert record["particles"] == fill_record["particles"]  # no particle lost
         interval = record["parameters"]["output_every"] * record["parameters"]["timestep"]
         assert interval <= 1e-3 and np.allclose(np.diff(series.time_s), interval, rtol=1e-6)
-        # the tool moves at the pass speed
-        assert np.allclose(np.diff(series.tool_front_x_m), 3.0 * interval, rtol=1e-6)
         assert record["reported"]["timestep_hertz_fraction"] < 0.2

@@ -52,7 +52,7 @@ def test_a_sweep_multiplies_only_what_it_changes(quick_raw):
     assert len(plan.conditions) == 4 * 8
     # a mesh per rake and span, plus the config's own tool at the first span
     assert len(plan.meshes) == len(rakes) * 2 + (quick_raw["tool"]["geometry"]["rake_deg"] not in rakes)
-    assert {bed["soil"]["bulk_density_kg_m3"] for bed in plan.beds.values()} == {1800, 1850}
+    assert {bed["config"]["soil"]["bulk_density_kg_m3"] for bed in plan.beds.values()} == {1800, 1850}
     assert len(plan.beds) == 2
     assert "fig15_draft_sweep" in plan.figures
     # a pass's config carries its swept values
@@ -80,10 +80,9 @@ def test_specimens_are_every_stress_at_every_seed(quick):
         assert len(runs) == len(values) * per_stress
         assert sorted({info["stress"] for info in runs.values()}) == sorted(values)
         files = plan.specimen_files(engine, 2, "x.txt")
-        assert all(path.startswith("results/quick/calibration/" + engine + "/iter2/") for path in files.values())
+        assert all(path.startswith(plan.calibration_dir(engine) + "/iter2/") for path in files.values())
     assert set(plan.first_specimen.values()) <= set(plan.specimens["yade"]) | set(plan.specimens["liggghts"])
-    assert plan.previous_fits("yade", 2) == ["results/quick/calibration/yade/iter0/fit.json",
-                                             "results/quick/calibration/yade/iter1/fit.json"]
+    assert plan.previous_fits("yade", 2) == [plan.iteration_dir("yade", n) + "/fit.json" for n in (0, 1)]
 
 
 def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
@@ -98,8 +97,8 @@ def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
     assert all(path.startswith("results/x/shear_box/start/particles~") for _, path in runs)
     starts = {name.removeprefix("start/") for name in plan.box_runs if name.startswith("start/")}
     assert starts == {name for runs in plan.size_specimens["yade_shear_box"].values() for name in runs}
-    assert plan.box_micro("start/sigma_n_pa~1000/seed~1").endswith("yade/iter0/micro.json")
-    assert plan.box_micro("sigma_n_pa~1000").endswith("yade/material.json")
+    assert plan.box_micro("start/sigma_n_pa~1000/seed~1") == plan.iteration_dir("yade", 0) + "/micro.json"
+    assert plan.box_micro("sigma_n_pa~1000") == plan.material("yade")
     assert "size_study" in plan.figures and set(plan.size_study_outputs) <= set(plan.report_inputs())
 
 
@@ -128,3 +127,22 @@ def test_wildcard_constraints_match_the_planned_names_only(quick):
             assert re.fullmatch(constraints[wildcard], name), (wildcard, name)
     assert not re.fullmatch(constraints["condition"], "rake_deg~99/speed_m_s~3/depth_m~0.14")
     assert not re.fullmatch(constraints["replicate"], "seed~99")
+
+
+def test_configs_on_one_soil_share_their_calibrations(quick_raw):
+    base = plan_of(copy.deepcopy(quick_raw))
+    other_study = copy.deepcopy(quick_raw)
+    other_study["study"]["speed_m_s"] = [2.0]
+    other_study["bin"]["length_m"] = 1.5
+    shared = Plan.from_config(validate_config(other_study), out="results/y")
+    assert all(shared.calibration_dir(e) == base.calibration_dir(e) for e in ("yade", "liggghts"))
+    assert shared.material("liggghts") == base.material("liggghts")
+    # the LIGGGHTS calibration runs on the fill's time step; YADE's does not
+    stepped = copy.deepcopy(quick_raw)
+    stepped["fill"]["timestep_s"] = 2e-5
+    stepped = plan_of(stepped)
+    assert stepped.calibration_key("yade") == base.calibration_key("yade")
+    assert stepped.calibration_key("liggghts") != base.calibration_key("liggghts")
+    # another target is another calibration
+    target = Plan.from_config(base.cfg, out="results/x", target={"cohesion_pa": 1.0})
+    assert target.calibration_key("yade") != Plan.from_config(base.cfg, out="r").calibration_key("yade")

@@ -215,7 +215,9 @@ def test_liggghts_success_reports_version_and_counts(tmp_path):
         print "DEMPIPE z_m $z"
         print "DEMPIPE done"
     """)
-    assert record["engine_version"] == "LIGGGHTS-PUBLIC 3.8.0"
+    # the version the engine printed in its own banner
+    assert record["engine_version"].startswith("LIGGGHTS")
+    assert f"(Version {record['engine_version']}" in (tmp_path / "results" / "run.log").read_text()
     assert record["particles"] == 1 and record["steps"] == 10000
     # 0.1 s of free fall from 0.3 m
     assert record["reported"]["z_m"] == pytest.approx(0.3 - 0.5 * 9.81 * 0.01, abs=1e-3)

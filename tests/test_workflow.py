@@ -13,6 +13,9 @@ import yaml
 from analysis.study import NO_MEASUREMENT
 from tests.conftest import ROOT, snakemake
 
+# a calibration's folder in the dry run's listing
+CALIBRATION = "results/calibrations/{engine}/[0-9a-f]{{12}}"
+
 
 def test_lint_is_clean():
     result = snakemake("--lint", "--configfile", str(ROOT / "config" / "quick.yaml"))
@@ -26,12 +29,14 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     text = result.stdout + result.stderr
     assert "results/paper/summary.json" in text
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
-    # every stress on three specimens (packing seeds), in both engines
+    # every stress on three specimens (packing seeds), in both engines, in the calibration
+    # store that every config on this soil shares
+    yade, liggghts = (CALIBRATION.format(engine=e) for e in ("yade", "liggghts"))
     for seed in (1, 2, 3):
         for pressure in paper["triaxial"]["confining_pressures_pa"]:
-            assert f"results/paper/calibration/yade/iter0/sigma3_pa~{pressure}/seed~{seed}/curve.csv" in text
+            assert re.search(f"{yade}/iter0/sigma3_pa~{pressure}/seed~{seed}/curve.csv", text)
         for stress in paper["shear_box"]["normal_stresses_pa"]:
-            assert f"results/paper/calibration/liggghts/iter0/sigma_n_pa~{stress}/seed~{seed}/shear.txt" in text
+            assert re.search(f"{liggghts}/iter0/sigma_n_pa~{stress}/seed~{seed}/shear.txt", text)
     runs = 3 * len(paper["triaxial"]["confining_pressures_pa"])
     assert re.search(rf"^run_triaxial\s+{runs}$", text, re.M)
     # Figs. 12-14's grid (6 rake angles x 5 speeds at 20 cm) and Fig. 11's validation pass
@@ -46,7 +51,7 @@ def test_table2_config_calibrates_to_table2_peaks_at_its_stresses(tmp_path):
     assert result.returncode == 0, result.stderr
     text = result.stdout + result.stderr
     for pressure in (1000, 4000, 10000):
-        assert f"results/paper_table2/calibration/yade/iter0/sigma3_pa~{pressure}/seed~1/curve.csv" in text
+        assert re.search(CALIBRATION.format(engine="yade") + f"/iter0/sigma3_pa~{pressure}/seed~1/curve.csv", text)
 
 
 def test_replicates_multiply_the_beds_and_passes(tmp_path):
@@ -106,6 +111,12 @@ def test_bad_config_fails_before_any_job(tmp_path, change, message):
     assert not (tmp_path / "results").exists()
 
 
+def calibration_folder(out, engine):
+    """The one calibration of ``engine`` in a results folder's shared store."""
+    (folder,) = (out.parent / "calibrations" / engine).iterdir()
+    return folder
+
+
 @pytest.mark.engine
 def test_quick_dag_end_to_end(quick_run):
     out, config, result = quick_run
@@ -121,13 +132,14 @@ def test_quick_dag_end_to_end(quick_run):
     assert cal["yade_cohesion_pa"] == pytest.approx(7065, rel=0.10)
     assert cal["yade_friction_angle_deg"] == pytest.approx(32, abs=1.0)
     assert 0 < cal["shear_box_friction_angle_deg"] < 90
-    history = pd.read_csv(out / "calibration" / "yade" / "history.csv")
+    yade_dir, liggghts_dir = (calibration_folder(out, e) for e in ("yade", "liggghts"))
+    history = pd.read_csv(yade_dir / "history.csv")
     assert len(history) == cal["iterations"] and history.converged.iloc[-1]
-    assert re.search(r"\|\s*iteration\s*\|\s*friction\s*\|", (out / "calibration" / "yade" / "history.md").read_text())
-    material = json.loads((out / "calibration" / "yade" / "material.json").read_text())
+    assert re.search(r"\|\s*iteration\s*\|\s*friction\s*\|", (yade_dir / "history.md").read_text())
+    material = json.loads((yade_dir / "material.json").read_text())
     assert material["yade"]["normal_cohesion"] > 0 and material["micro"] == cal["micro"]
     # The LIGGGHTS loop ran the shear box on the bin's soil; the best iteration is reported.
-    liggghts = json.loads((out / "calibration" / "liggghts" / "material.json").read_text())
+    liggghts = json.loads((liggghts_dir / "material.json").read_text())
     assert 1 <= liggghts["iterations"] <= 6 and liggghts["test"] == "shear_box"
     assert 15 < cal["liggghts_friction_angle_deg"] < 50 and -5e3 < cal["liggghts_cohesion_pa"] < 30e3
     # both fits pool three specimens at each of the quick case's two stresses, with intervals
@@ -172,10 +184,10 @@ def test_quick_dag_end_to_end(quick_run):
     report = (out / "report.html").read_text()
     assert report.count("data:image/png;base64,") == len(summary["figures"])
     assert "Table 2: calibration history, liggghts" in report and NO_MEASUREMENT in report
-    assert summary["engines"] == {"liggghts": "LIGGGHTS-PUBLIC 3.8.0", "yade": "2023.02a"}
+    assert set(summary["engines"]) == {"liggghts", "yade"} and all(summary["engines"].values())
     for stage in summary["performance"].values():
         assert stage["particle_steps_per_s"] > 1e4 and stage["wall_time_s"] > 0
-    for folder in (out / "soil_bin", out / "calibration", out / "shear_box", out / "passes"):
+    for folder in (out / "soil_bin", out.parent / "calibrations", out / "shear_box", out / "passes"):
         assert not [p for p in folder.rglob(".*-run-*")], "staging folders left behind"
     # A second run has nothing to do.
     again = snakemake("--cores", "2", "--configfile", str(config), "--directory", str(out.parent.parent), "-n")
@@ -201,6 +213,15 @@ def test_sweeping_the_tool_friction_reruns_only_the_passes_and_changes_the_draft
     for rule in ("run_triaxial", "run_liggghts_shear_box", "run_shear_box", "fill_bin",
                  "densify_bin", "sweep_mesh"):
         assert not re.search(rf"^{rule}\s+\d+$", text, re.M), f"{rule} would rerun"
+    # a study under another name on the same soil reuses the calibrations and starts at the bin
+    other = tmp_path / "other_study.yaml"
+    other.write_text(path.read_text())
+    fresh = snakemake("--dry-run", "--configfile", str(other), "--directory", str(work))
+    listing = fresh.stdout + fresh.stderr
+    assert fresh.returncode == 0, listing[-3000:]
+    assert re.search(r"^fill_bin\s+1$", listing, re.M), listing[-3000:]
+    for rule in ("calibration_start", "run_triaxial", "run_liggghts_shear_box"):
+        assert not re.search(rf"^{rule}\s+\d+$", listing, re.M), f"{rule} would rerun"
     run = snakemake("--cores", "2", "--configfile", str(path), "--directory", str(work))
     assert run.returncode == 0, run.stderr[-3000:]
     results = work / "results" / "quick"

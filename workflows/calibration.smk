@@ -13,11 +13,11 @@ from dempipe.stage import run_input
 
 rule calibration_start:
     output:
-        micro=f"{OUT}/calibration/{{engine}}/iter0/micro.json",
+        micro=f"{CALIBRATION}/iter0/micro.json",
     params:
         micro=lambda wildcards: initial_micro(CFG[{"yade": "contact", "liggghts": "liggghts_soil"}[wildcards.engine]]),
     log:
-        f"{OUT}/logs/calibration_start/{{engine}}.log",
+        f"{OUT}/logs/calibration_start/{{engine}}/{{calibration_key}}.log",
     run:
         logged(log[0], rule, write_json, output.micro, params.micro)
 
@@ -26,24 +26,24 @@ rule calibration_propose:
     input:
         fits=previous_fits,
     output:
-        micro=f"{OUT}/calibration/{{engine}}/iter{{iteration}}/micro.json",
+        micro=f"{CALIBRATION}/iter{{iteration}}/micro.json",
     wildcard_constraints:
         iteration=r"[1-9]\d*",
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
     log:
-        f"{OUT}/logs/calibration_propose/{{engine}}/iter{{iteration}}.log",
+        f"{OUT}/logs/calibration_propose/{{engine}}/{{calibration_key}}/iter{{iteration}}.log",
     run:
         logged(log[0], rule, write_next_micro, input.fits, output.micro, target=params.target, settings=params.settings)
 
 
 rule render_triaxial:
     input:
-        micro=f"{OUT}/calibration/yade/iter{{iteration}}/micro.json",
+        micro=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/micro.json",
     output:
-        script=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/triaxial.py",
-        context=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/triaxial.py.context.json",
+        script=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/triaxial.py",
+        context=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/triaxial.py.context.json",
     params:
         seed=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["seed"],
         particles=CFG["particles"],
@@ -74,10 +74,10 @@ rule run_triaxial:
         script=rules.render_triaxial.output.script,
         context=rules.render_triaxial.output.context,
     output:
-        curve=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/curve.csv",
-        spheres=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/spheres.csv",
-        bonds=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/bonds.csv",
-        provenance=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/provenance.json",
+        curve=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/curve.csv",
+        spheres=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/spheres.csv",
+        bonds=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/bonds.csv",
+        provenance=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/provenance.json",
     params:
         seed=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["seed"],
     log:
@@ -110,7 +110,7 @@ rule triaxial_run_summary:
         curve=rules.run_triaxial.output.curve,
         provenance=rules.run_triaxial.output.provenance,
     output:
-        summary=f"{OUT}/calibration/yade/iter{{iteration}}/{{specimen}}/summary.json",
+        summary=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/summary.json",
     log:
         f"{OUT}/logs/triaxial_run_summary/iter{{iteration}}/{{specimen}}.log",
     run:
@@ -121,7 +121,7 @@ rule triaxial_strength:
     input:
         iteration_summaries,
     output:
-        table=f"{OUT}/calibration/yade/iter{{iteration}}/strength.csv",
+        table=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/strength.csv",
     log:
         f"{OUT}/logs/triaxial_strength/iter{{iteration}}.log",
     run:
@@ -130,11 +130,11 @@ rule triaxial_strength:
 
 rule render_liggghts_shear_box:
     input:
-        micro=f"{OUT}/calibration/liggghts/iter{{iteration}}/micro.json",
+        micro=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/micro.json",
     output:
-        deck=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/shear_box.in",
-        context=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/shear_box.in.context.json",
-        meshes=multiext(f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/", "lower.stl", "upper.stl", "lid.stl"),
+        deck=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear_box.in",
+        context=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear_box.in.context.json",
+        meshes=multiext(f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/", "lower.stl", "upper.stl", "lid.stl"),
     params:
         seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
         particles=CFG["particles"],
@@ -168,8 +168,8 @@ rule run_liggghts_shear_box:
         context=rules.render_liggghts_shear_box.output.context,
         meshes=rules.render_liggghts_shear_box.output.meshes,
     output:
-        curve=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/shear.txt",
-        provenance=f"{OUT}/calibration/liggghts/iter{{iteration}}/{{specimen}}/provenance.json",
+        curve=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear.txt",
+        provenance=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/provenance.json",
     params:
         seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
     log:
@@ -198,7 +198,7 @@ rule liggghts_shear_strength:
     input:
         unpack(liggghts_shear_curves),
     output:
-        table=f"{OUT}/calibration/liggghts/iter{{iteration}}/strength.csv",
+        table=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/strength.csv",
     log:
         f"{OUT}/logs/liggghts_shear_strength/iter{{iteration}}.log",
     run:
@@ -207,15 +207,15 @@ rule liggghts_shear_strength:
 
 checkpoint calibration_fit:
     input:
-        strength=f"{OUT}/calibration/{{engine}}/iter{{iteration}}/strength.csv",
-        micro=f"{OUT}/calibration/{{engine}}/iter{{iteration}}/micro.json",
+        strength=f"{CALIBRATION}/iter{{iteration}}/strength.csv",
+        micro=f"{CALIBRATION}/iter{{iteration}}/micro.json",
     output:
-        fit=f"{OUT}/calibration/{{engine}}/iter{{iteration}}/fit.json",
+        fit=f"{CALIBRATION}/iter{{iteration}}/fit.json",
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
     log:
-        f"{OUT}/logs/calibration_fit/{{engine}}/iter{{iteration}}.log",
+        f"{OUT}/logs/calibration_fit/{{engine}}/{{calibration_key}}/iter{{iteration}}.log",
     run:
         logged(
             log[0],
@@ -235,15 +235,15 @@ rule calibration_result:
     input:
         calibration_fits,
     output:
-        history=f"{OUT}/calibration/{{engine}}/history.csv",
-        history_md=f"{OUT}/calibration/{{engine}}/history.md",
-        material=f"{OUT}/calibration/{{engine}}/material.json",
+        history=f"{CALIBRATION}/history.csv",
+        history_md=f"{CALIBRATION}/history.md",
+        material=f"{CALIBRATION}/material.json",
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
         sections=lambda wildcards: PLAN.model_sections(wildcards.engine),
     log:
-        f"{OUT}/logs/calibration_result/{{engine}}.log",
+        f"{OUT}/logs/calibration_result/{{engine}}/{{calibration_key}}.log",
     run:
         logged(
             log[0],

@@ -8,7 +8,7 @@ from calibration.loop import Settings
 from calibration.targets import resolve_target
 from dempipe.config import config_name, read_yaml, validate_config
 from dempipe.joblog import logged
-from dempipe.plan import ENGINES, TESTS, Plan, sized
+from dempipe.plan import CALIBRATIONS, ENGINES, TESTS, Plan, sized
 
 # Each config file stands alone: without --configfile the paper's case is read, and a given
 # file is not merged onto it, so a key missing from a user's file is an error, not a default.
@@ -19,10 +19,12 @@ else:
     config.update(read_yaml(CONFIG_FILE))
 CFG = validate_config(dict(config), source=str(CONFIG_FILE))
 OUT = f"results/{config_name(CONFIG_FILE)}"
-PLAN = Plan.from_config(CFG, out=OUT)
+TARGET = resolve_target(CFG["calibration"]["target"])
+PLAN = Plan.from_config(CFG, out=OUT, target=TARGET)
+# a calibration's files live where every config that shares it finds them
+CALIBRATION = f"{CALIBRATIONS}/{{engine}}/{{calibration_key}}"
 TIME_LIMIT_S = CFG["engines"]["time_limit_s"]
 RUNTIME_MIN = max(1, int(TIME_LIMIT_S // 60))
-TARGET = resolve_target(CFG["calibration"]["target"])
 SETTINGS = {engine: Settings.from_config(CFG, engine) for engine in ENGINES}
 # The user's soil-bin measurements (paths relative to the repository), if any.
 MEASURED = {key: str(Path(workflow.basedir) / path) for key, path in CFG.get("measurements", {}).items()}
@@ -34,6 +36,10 @@ wildcard_constraints:
 
 def pass_config(wildcards):
     return PLAN.pass_config(wildcards.condition)
+
+
+def bed_config(wildcards):
+    return PLAN.beds[wildcards.soil]["config"]
 
 
 def tool_mesh(wildcards):
@@ -61,7 +67,7 @@ def engine_fits(engine):
     Each fit is a checkpoint: the next iteration is planned only once this one is judged."""
     fits = []
     for n in range(PLAN.iteration_limit(engine)):
-        fits.append(checkpoints.calibration_fit.get(engine=engine, iteration=str(n)).output.fit)
+        fits.append(checkpoints.calibration_fit.get(engine=engine, calibration_key=PLAN.calibration_key(engine), iteration=str(n)).output.fit)
         if json.loads(Path(fits[-1]).read_text())["converged"]:
             break
     return fits
@@ -79,6 +85,12 @@ def shear_curves(wildcards):
     return PLAN.shear_curves()
 
 
+def yade_iteration_files(*names):
+    """An input function: ``names`` in every YADE iteration run. The job reads the chosen
+    iteration's, named in material.json when it runs, so every candidate is declared."""
+    return lambda wildcards: [f"{Path(fit).parent}/{name}" for fit in engine_fits("yade") for name in names]
+
+
 def chosen_files(material_path, *names):
     """Files of the chosen YADE calibration iteration (read when the job runs)."""
     chosen = chosen_iteration_dir(material_path, PLAN.calibration_dir("yade"))
@@ -87,7 +99,7 @@ def chosen_files(material_path, *names):
 
 def chosen_curves(material_path):
     """Triaxial curves of the chosen calibration iteration, by confining pressure."""
-    files = chosen_files(material_path, *(f"{PLAN.first_specimen[n]}/curve.csv" for n in PLAN.pressures))
+    files = chosen_files(material_path, *PLAN.shown_curves)
     return dict(zip(PLAN.pressures.values(), files))
 
 

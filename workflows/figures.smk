@@ -8,6 +8,7 @@ from dempipe.atomic import read_json
 rule figure_stress_strain:
     input:
         material=PLAN.material("yade"),
+        curves=yade_iteration_files(*PLAN.shown_curves),
         shear=lambda wildcards: list(shear_curves(wildcards).values()),
     output:
         report(
@@ -24,6 +25,7 @@ rule figure_stress_strain:
 rule figure_mohr:
     input:
         material=PLAN.material("yade"),
+        fits=yade_iteration_files("strength.csv", "fit.json"),
         shear_fit=rules.shear_box_fit.output.fit,
     output:
         report(
@@ -57,19 +59,17 @@ rule figure_shear_box:
 rule figure_specimen:
     input:
         material=PLAN.material("yade"),
+        specimen=yade_iteration_files(*PLAN.shown_specimen_files),
     output:
         report(
             f"{OUT}/figures/fig07_specimen_bonds.png",
             caption="report/fig07_specimen_bonds.rst",
             category="Calibration",
         ),
-    params:
-        # the highest confining pressure: the most bonds break there
-        specimen=PLAN.first_specimen[list(PLAN.pressures)[-1]],
     log:
         f"{OUT}/logs/figure_specimen.log",
     run:
-        logged(log[0], rule, render_specimen, *chosen_files(input.material, f"{params.specimen}/spheres.csv", f"{params.specimen}/bonds.csv"), output[0])
+        logged(log[0], rule, render_specimen, *chosen_files(input.material, *PLAN.shown_specimen_files), output[0])
 
 
 rule figure_draft_validation:

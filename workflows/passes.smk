@@ -16,7 +16,7 @@ rule place_tool:
     params:
         bin=CFG["bin"],
         depth=lambda wildcards: PLAN.conditions[wildcards.condition]["depth_m"],
-        gap=CFG["particles"]["radius_max_m"],
+        gap=lambda wildcards: pass_config(wildcards)["particles"]["radius_max_m"],
     log:
         f"{OUT}/logs/place_tool/{{condition}}/{{replicate}}.log",
     run:
@@ -37,13 +37,13 @@ rule render_pass:
         deck=f"{OUT}/passes/{{condition}}/{{replicate}}/pass.in",
         context=f"{OUT}/passes/{{condition}}/{{replicate}}/pass.in.context.json",
     params:
-        particles=CFG["particles"],
+        particles=lambda wildcards: pass_config(wildcards)["particles"],
         contact=lambda wildcards: pass_config(wildcards)["contact"],
         bin=CFG["bin"],
-        fill=CFG["fill"],
+        fill=lambda wildcards: pass_config(wildcards)["fill"],
         passes=CFG["passes"],
         speed=lambda wildcards: PLAN.conditions[wildcards.condition]["speed_m_s"],
-        end_clearance=2 * CFG["particles"]["radius_max_m"],
+        end_clearance=lambda wildcards: 2 * pass_config(wildcards)["particles"]["radius_max_m"],
     log:
         f"{OUT}/logs/render_pass/{{condition}}/{{replicate}}.log",
     run:
@@ -117,6 +117,7 @@ rule pass_draft:
     params:
         condition=lambda wildcards: {**PLAN.conditions[wildcards.condition], "seed": PLAN.replicates[wildcards.replicate]},
         bin_length=CFG["bin"]["length_m"],
+        diameter=lambda wildcards: PLAN.mean_diameter_m(wildcards.condition),
     log:
         f"{OUT}/logs/pass_draft/{{condition}}/{{replicate}}.log",
     run:
@@ -124,7 +125,12 @@ rule pass_draft:
             log[0],
             rule,
             write_pass_draft,
-            input.force, input.tool, output.summary, condition=params.condition, bin_length=params.bin_length
+            input.force,
+            input.tool,
+            output.summary,
+            condition=params.condition,
+            bin_length=params.bin_length,
+            sphere_diameter=params.diameter,
         )
 
 

@@ -16,11 +16,11 @@ rule render_fill:
         plate=f"{OUT}/soil_bin/{{soil}}/fill/plate.stl",
     params:
         seed=lambda wildcards: PLAN.beds[wildcards.soil]["seed"],
-        particles=CFG["particles"],
-        contact=CFG["contact"],
-        soil=lambda wildcards: PLAN.beds[wildcards.soil]["soil"],
+        particles=lambda wildcards: bed_config(wildcards)["particles"],
+        contact=lambda wildcards: bed_config(wildcards)["contact"],
+        soil=lambda wildcards: bed_config(wildcards)["soil"],
         bin=CFG["bin"],
-        fill=CFG["fill"],
+        fill=lambda wildcards: bed_config(wildcards)["fill"],
     log:
         f"{OUT}/logs/render_fill/{{soil}}.log",
     run:
@@ -85,8 +85,8 @@ rule bin_packing:
     params:
         length=CFG["bin"]["length_m"],
         width=CFG["bin"]["width_m"],
-        target=lambda wildcards: PLAN.beds[wildcards.soil]["soil"]["bulk_density_kg_m3"],
-        slice_height=CFG["particles"]["radius_min_m"],
+        target=lambda wildcards: bed_config(wildcards)["soil"]["bulk_density_kg_m3"],
+        slice_height=lambda wildcards: bed_config(wildcards)["particles"]["radius_min_m"],
     log:
         f"{OUT}/logs/bin_packing/{{soil}}/{{bed}}.log",
     run:
@@ -112,11 +112,11 @@ rule render_densify:
         deck=f"{OUT}/soil_bin/{{soil}}/corrected/densify.in",
         context=f"{OUT}/soil_bin/{{soil}}/corrected/densify.in.context.json",
     params:
-        particles=CFG["particles"],
-        contact=CFG["contact"],
+        particles=lambda wildcards: bed_config(wildcards)["particles"],
+        contact=lambda wildcards: bed_config(wildcards)["contact"],
         bin=CFG["bin"],
-        fill=CFG["fill"],
-        target=lambda wildcards: PLAN.beds[wildcards.soil]["soil"]["bulk_density_kg_m3"],
+        fill=lambda wildcards: bed_config(wildcards)["fill"],
+        target=lambda wildcards: bed_config(wildcards)["soil"]["bulk_density_kg_m3"],
     log:
         f"{OUT}/logs/render_densify/{{soil}}.log",
     run:

@@ -86,6 +86,7 @@ if PLAN.swept:
 rule report:
     input:
         unpack(report_inputs),
+        config_file=str(CONFIG_FILE),
     output:
         html=f"{OUT}/report.html",
     params:
@@ -93,4 +94,4 @@ rule report:
     log:
         f"{OUT}/logs/report.log",
     run:
-        logged(log[0], rule, write_report, output.html, input, config_path=CONFIG_FILE, captions=params.captions)
+        logged(log[0], rule, write_report, output.html, input, captions=params.captions)

@@ -1,0 +1,108 @@
+# What the coarse spheres and the time step cost, in the quick case's bin: its calibrated soil
+# (shared with config/quick.yaml, made once) at three sphere sizes and two time steps.
+seed: 1
+
+particles:
+  radius_min_m: 0.02344
+  radius_max_m: 0.03907
+  size_classes: 2
+  density_kg_m3: 3080
+
+contact:
+  normal_stiffness_n_m: 1.0e+6
+  shear_stiffness_n_m: 2.5e+5      # Ks/Kn = 0.25, see config/paper.yaml
+  friction: 0.3
+  local_damping: 0.3
+  viscous_damping_normal: 0.2
+  viscous_damping_shear: 0.2
+  tool_friction: 0.6
+  rolling_resistance: 0.3
+  rolling_stiffness_ratio: 2.0
+
+bond:                             # Table 3 parallel bond, "heavy soil"
+  radius_multiplier: 1.0          # pb_rad
+  normal_stiffness_pa_m: 3.0e+5   # pb_kn
+  shear_stiffness_pa_m: 3.0e+2    # pb_ks
+  normal_strength_pa: 1.0e+5      # pb_nstren
+  shear_strength_pa: 1.0e+3       # pb_sstren
+
+soil:
+  bulk_density_kg_m3: 1850
+
+bin:                              # long enough for a steady stretch of a pass
+  length_m: 1.2
+  width_m: 0.45
+  height_m: 0.4
+  soil_depth_m: 0.32
+
+fill:                             # automatic time step (timestep_safety 0.1 by default)
+  insertion_volume_fraction: 0.3
+  settle_kinetic_energy_j: 1.0e-4
+  max_settle_time_s: 2.0
+  check_interval_s: 0.05
+
+triaxial:
+  specimen_particles: 150
+  confining_pressures_pa: [10000, 40000]
+  strain_rate_1_s: 0.025
+  max_axial_strain: 0.15
+
+shear_box:
+  specimen_particles: 300       # fewer leave the LIGGGHTS shear box too noisy to calibrate on
+  normal_stresses_pa: [10000, 40000]
+  shear_velocity_m_s: 0.02
+  max_shear_displacement: 0.1
+
+calibration:
+  target:
+    strength:
+      cohesion_pa: 7065
+      friction_angle_deg: 32
+  friction_angle_tolerance_deg: 1.0
+  cohesion_tolerance_fraction: 0.1
+  max_iterations: 6
+
+liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
+  # The calibration starts here and scales the plasticity depth (and sets the friction)
+  # until the LIGGGHTS shear box gives the target's c and phi. Adhesion raises the friction
+  # angle, so the friction starts low: on the quick specimens (3 seeds, 10 and 40 kPa)
+  # friction 0.1 at 15 x 1.5e-3 gave c = 6.8 +- 6.6 kPa, phi = 34 +- 8 deg.
+  friction: 0.1
+  # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
+  # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
+  plasticity_depth: 0.02
+  adhesion_stiffness_ratio: 1.0   # kc / Kn
+  # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
+  # stress and unloaded before use, the way a soil bin is compacted.
+  compaction_stress_pa: 20000
+  max_iterations: 4
+
+tool:
+  geometry:
+    rake_deg: 15
+    wing_span_m: 0.20
+    wing_angle_deg: 70
+    wing_chord_m: 0.06
+    thickness_m: 0.008
+    shank_width_m: 0.04
+    shank_thickness_m: 0.025
+    shank_height_m: 0.40
+    shank_rake_deg: 10
+
+study:                            # one condition, the quick case's deeper pass
+  rake_deg: [15]
+  speed_m_s: [3.0]
+  depth_m: [0.14]
+  sweep:
+    # the bin's spheres at 1, 0.75 and 0.5 times the paper's radii
+    particles.radius_scale: [1.0, 0.75, 0.5]
+    # the automatic step (timestep_safety 0.1 of the contact duration) and half of it; scaled
+    # with the spheres (tests/test_config.py keeps the first the automatic one)
+    fill.timestep_s: [9.055052e-05, 4.527526e-05]
+
+passes:
+  output_interval_s: 1.0e-3
+  vtk_interval_s: 0
+
+engines:
+  time_limit_s: 3600               # the smallest spheres at the half step take longest
