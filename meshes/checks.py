@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from collections import deque
-
 import numpy as np
 
 from meshes.surface import MeshError
@@ -26,76 +24,40 @@ def _edges(triangles: np.ndarray):
     return directed, keys, owner
 
 
-def edge_report(triangles: np.ndarray) -> dict:
-    """Counts of boundary, non-manifold and wrongly oriented edges."""
+def _polydata(points: np.ndarray, triangles: np.ndarray):
+    import pyvista as pv  # here, not at import: most jobs that import meshes never mesh
+
+    return pv.PolyData.from_regular_faces(np.asarray(points, float), np.asarray(triangles))
+
+
+def edge_report(points: np.ndarray, triangles: np.ndarray) -> dict:
+    """Counts of boundary, non-manifold and wrongly oriented edges: the first two VTK's
+    feature edges; the orientation, which VTK does not count, from the directed edges."""
+    def count(kind: str) -> int:
+        flags = {f"{k}_edges": k == kind for k in ("boundary", "non_manifold", "feature", "manifold")}
+        return int(_polydata(points, triangles).extract_feature_edges(**flags).n_cells)
+
     directed, keys, _ = _edges(triangles)
     _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
-    inverse = inverse.ravel()
     # a shared edge is consistently oriented when its two triangles run it in opposite senses
     forward = (directed[:, 0] < directed[:, 1]).astype(int)
-    forward_count = np.bincount(inverse, weights=forward, minlength=len(counts))
-    pairs = counts == 2
+    forward_count = np.bincount(inverse.ravel(), weights=forward, minlength=len(counts))
     return {
-        "boundary_edges": int(np.sum(counts == 1)),
-        "non_manifold_edges": int(np.sum(counts > 2)),
-        "inconsistent_edges": int(np.sum(pairs & (forward_count != 1))),
+        "boundary_edges": count("boundary"),
+        "non_manifold_edges": count("non_manifold"),
+        "inconsistent_edges": int(np.sum((counts == 2) & (forward_count != 1))),
     }
 
 
-def orient_consistently(triangles: np.ndarray) -> np.ndarray:
-    """Flip triangles so that neighbours agree (breadth-first over shared edges)."""
-    triangles = triangles.copy()
-    directed, keys, owner = _edges(triangles)
-    _, inverse = np.unique(keys, axis=0, return_inverse=True)
-    inverse = inverse.ravel()
-    by_edge: dict[int, list[int]] = {}
-    for edge, tri in zip(inverse, owner):
-        by_edge.setdefault(int(edge), []).append(int(tri))
-    neighbours = [[] for _ in triangles]
-    for tris in by_edge.values():
-        if len(tris) == 2:
-            a, b = tris
-            neighbours[a].append(b)
-            neighbours[b].append(a)
-    seen = np.zeros(len(triangles), bool)
-    for start in range(len(triangles)):
-        if seen[start]:
-            continue
-        seen[start] = True
-        queue = deque([start])
-        while queue:
-            t = queue.popleft()
-            for n in neighbours[t]:
-                if seen[n]:
-                    continue
-                shared = set(triangles[t]) & set(triangles[n])
-                if _same_sense(triangles[t], triangles[n], shared):
-                    triangles[n] = triangles[n][::-1]
-                seen[n] = True
-                queue.append(n)
-    return triangles
-
-
-def _same_sense(t1, t2, shared) -> bool:
-    def direction(tri):
-        for i in range(3):
-            a, b = tri[i], tri[(i + 1) % 3]
-            if a in shared and b in shared:
-                return (a, b)
-        return None
-
-    return direction(t1) == direction(t2)
-
-
-def signed_volume(points: np.ndarray, triangles: np.ndarray) -> float:
-    a, b, c = (points[triangles[:, i]] for i in range(3))
-    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
-
-
 def orient_outward(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    """Consistent orientation with normals pointing out of the enclosed volume."""
-    triangles = orient_consistently(triangles)
-    return triangles[:, ::-1] if signed_volume(points, triangles) < 0 else triangles
+    """Triangles turned to agree with their neighbours and to face out of the enclosed volume
+    (VTK's vtkPolyDataNormals: consistency by traversal, then auto-orientation)."""
+    oriented = _polydata(points, triangles).compute_normals(
+        cell_normals=True, point_normals=False, split_vertices=False, consistent_normals=True,
+        auto_orient_normals=True)
+    if oriented.n_points != len(points) or oriented.n_cells != len(triangles):
+        raise MeshError("the surface changed while its normals were oriented")
+    return np.asarray(oriented.regular_faces)
 
 
 def check_surface(points: np.ndarray, triangles: np.ndarray) -> dict:
@@ -111,7 +73,7 @@ def check_surface(points: np.ndarray, triangles: np.ndarray) -> dict:
     degenerate = int(np.sum(areas <= 1e-12 * size**2))
     if degenerate:
         problems.append(f"{degenerate} degenerate triangle(s) with (near) zero area")
-    edges = edge_report(triangles)
+    edges = edge_report(points, triangles)
     if edges["non_manifold_edges"]:
         problems.append(f"{edges['non_manifold_edges']} non-manifold edge(s) shared by more than "
                         "two triangles")

@@ -145,7 +145,7 @@ def test_inconsistent_normals_are_refused_and_can_be_fixed(tmp_path):
     points, triangles = box_surface()
     flipped = triangles.copy()
     flipped[3] = flipped[3][::-1]
-    assert edge_report(flipped)["inconsistent_edges"] == 3
+    assert edge_report(points, flipped)["inconsistent_edges"] == 3
     with pytest.raises(MeshError, match="inconsistent normals: 3 edge"):
         check_surface(points, flipped)
     write_mesh(tmp_path / "flipped.stl", points, flipped)
@@ -230,3 +230,19 @@ def test_yade_reads_the_sweep_stl(tmp_path):
                         log_path=tmp_path / "load.log", provenance_path=tmp_path / "load.json",
                         parameters={}, seed=None, time_limit_s=120)
     assert record["reported"]["facets"] == meta["triangles"]
+
+
+def test_a_box_inside_out_or_half_flipped_comes_back_outward():
+    points, triangles = box_surface()
+
+    def enclosed_volume(tris):
+        a, b, c = (points[tris[:, i]] for i in range(3))
+        return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+    assert enclosed_volume(triangles) == pytest.approx(0.2 * 0.1 * 0.3)
+    mixed = triangles.copy()
+    mixed[::2] = mixed[::2, ::-1]
+    for bad in (triangles[:, ::-1], mixed):
+        fixed = orient_outward(points, bad)
+        assert enclosed_volume(fixed) == pytest.approx(0.2 * 0.1 * 0.3)
+        assert edge_report(points, fixed)["inconsistent_edges"] == 0

@@ -1,0 +1,129 @@
+"""The summary and the report, built from a run's files. Every file here is SYNTHETIC: written
+by the test (draft rows made up, the study tables by the toolkit's own writers from them)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis.draft import pool_replicates
+from analysis.report import build_report
+from analysis.study import write_study_tables
+from analysis.summary import build_summary
+from dempipe.plan import FIGURE, PROVENANCE
+
+TARGET = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0, "source": "synthetic target"}
+
+
+def material(engine: str, c: float, phi: float, converged: bool) -> dict:
+    model = ({"normal_cohesion": 2.0e5, "friction": 0.31} if engine == "yade"
+             else {"friction": 0.42, "plasticity_depth": 0.05})
+    return {"cohesion_pa": c, "friction_angle_deg": phi, "cohesion_ci95_pa": 900.0,
+            "friction_angle_ci95_deg": 1.5, "interval_within_tolerance": False, "specimens": 6,
+            "iterations": 3, "converged": converged, "micro": {"friction": 0.3, "strength_scale": 1.2},
+            "target": TARGET, "test": "triaxial" if engine == "yade" else "shear_box", engine: model}
+
+
+def provenance(engine: str, wall: float) -> dict:
+    return {"engine": engine, "engine_version": f"{engine}-synthetic", "particles": 600,
+            "steps": 10000, "wall_time_s": wall, "particle_steps_per_s": 6e6 / wall,
+            "threads": 1, "ranks": 1}
+
+
+def write(path, content) -> str:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if isinstance(content, pd.DataFrame):
+        content.to_csv(path, index=False)
+    else:
+        path.write_text(json.dumps(content) if isinstance(content, dict) else content)
+    return str(path)
+
+
+@pytest.fixture
+def run(tmp_path):
+    """A run's files as the summary and report rules would be given them (named inputs)."""
+    rng = np.random.default_rng(3)
+    passes = pd.DataFrame([
+        {"rake_deg": rake, "speed_m_s": speed, "depth_m": 0.14, "seed": seed,
+         "draft_mean_n": 1000 + 20 * rake + 300 * speed + rng.normal(0, 30), "draft_std_n": 80.0,
+         "draft_ci95_n": 60.0, "vertical_mean_n": -50.0, "side_mean_n": 2.0, "samples": 150,
+         "tool_width_m": 0.3, "spheres_per_tool_width": 4.8}
+        for rake in (10, 25) for speed in (2.0, 3.0) for seed in (1, 2)])
+    out = tmp_path / "results" / "quick"
+    liggghts_material = write(tmp_path / "results/calibrations/liggghts/abcdef012345/material.json",
+                              material("liggghts", 6900.0, 31.5, False))
+    inputs = {
+        "packing": write(out / "soil_bin/packing.json", {
+            "particles": 900, "bulk_density_kg_m3": 1849.0, "target_bulk_density_kg_m3": 1850.0,
+            "porosity": 0.41, "packing_fraction": 0.59, "bed_height_m": 0.33, "surface_height_m": 0.315}),
+        "yade_material": write(tmp_path / "results/calibrations/yade/0123456789ab/material.json",
+                               material("yade", 7000.0, 32.5, True)),
+        "liggghts_material": liggghts_material,
+        # the YADE box reads a stronger soil than the triaxial test
+        "shear_fit": write(out / "shear_box/fit.json", {"cohesion_pa": 15080.0, "friction_angle_deg": 44.7}),
+        "drafts": write(out / "passes/draft.csv", pool_replicates(passes)),
+    }
+    write(out / "passes/passes.csv", passes)
+    write_study_tables(inputs["drafts"], out / "passes/passes.csv", liggghts_material, out / "analysis",
+                       depth=0.14, reference={}, target=TARGET, tool_friction=0.6,
+                       bulk_density=1850.0, d497_soil="medium")
+    inputs.update({name: str(out / "analysis" / file) for name, file in (
+        ("fit", "draft_fit.json"), ("effects", "effects.json"),
+        ("measured_summary", "measured_comparison.json"), ("analytic", "analytic_comparison.csv"),
+        ("measured", "measured_comparison.csv"))})
+    for name in ("fig13_draft_rake", "fig06_stress_strain"):
+        inputs[FIGURE + name] = write(out / "figures" / f"{name}.png", "\x89PNG synthetic")
+    inputs[PROVENANCE + "yade triaxial iter0 sigma3_pa~10000/seed~1"] = write(
+        out / "p1.json", provenance("yade", 50.0))
+    inputs[PROVENANCE + "yade triaxial iter1 sigma3_pa~10000/seed~1"] = write(
+        out / "p2.json", provenance("yade", 70.0))
+    inputs[PROVENANCE + "pass rake_deg~10/speed_m_s~2/depth_m~0.14 seed~1"] = write(
+        out / "p3.json", provenance("liggghts", 20.0))
+    return out, inputs
+
+
+def test_the_summary_gathers_and_derives(run):
+    out, inputs = run
+    summary = build_summary(inputs, config_name="quick", summary_dir=str(out))
+    calibration = summary["calibration"]
+    assert calibration["calibration_keys"] == {"yade": "0123456789ab", "liggghts": "abcdef012345"}
+    agreement = {row["test"]: row for row in calibration["test_agreement"]}
+    assert agreement["yade_shear_box"]["friction_angle_difference_deg"] == pytest.approx(12.2)
+    assert not agreement["yade_shear_box"]["agreed"] and agreement["liggghts_shear_box"]["agreed"]
+    # two YADE runs' engine time added up; a pass is not calibration
+    assert summary["calibration_cost"] == {"yade": {"runs": 2, "engine_time_s": 120.0}}
+    assert summary["figures"] == {"fig13_draft_rake": "figures/fig13_draft_rake.png",
+                                  "fig06_stress_strain": "figures/fig06_stress_strain.png"}
+    # pooled over the two beds: four conditions; the rake effect at each speed, about 15 * 20 N
+    assert len(summary["passes"]) == 4 and {p["replicates"] for p in summary["passes"]} == {2}
+    rake = summary["rake_effect"]
+    assert len(rake) == 2 and all(200 < e["effect_n"] < 400 for e in rake)
+    assert summary["engines"] == {"yade": "yade-synthetic", "liggghts": "liggghts-synthetic"}
+
+
+def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
+    out, inputs = run
+    summary = build_summary(inputs, config_name="quick", summary_dir=str(out))
+    config = tmp_path / "quick.yaml"
+    config.write_text("seed: 1  # <script>alert(1)</script>\n")
+    report_inputs = {
+        "summary": write(out / "summary.json", summary), "config_file": str(config),
+        **{f"history_{e}": write(out / f"history_{e}.csv", pd.DataFrame([{"iteration": 0}]))
+           for e in ("yade", "liggghts")},
+        **{f"material_{e}": inputs[f"{e}_material"] for e in ("yade", "liggghts")},
+        **{key: inputs[key] for key in ("drafts", "fit", "effects", "analytic", "measured",
+                                        "measured_summary")},
+        **{key: path for key, path in inputs.items() if key.startswith(FIGURE)},
+    }
+    page = build_report(report_inputs, captions={"fig13_draft_rake": "Draft against rake",
+                                                 "fig06_stress_strain": "Stress & strain"})
+    assert page.count("data:image/png;base64,") == 2
+    assert "&lt;script&gt;alert(1)&lt;/script&gt;" in page and "<script>alert" not in page
+    assert "Stress &amp; strain" in page
+    # a cohesion of 15 kPa beside one of 7 kPa, both plain
+    assert "15080" in page and "1.508e+04" not in page
+    assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
+    assert "Table 2: calibration history, liggghts" in page
