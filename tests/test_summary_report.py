@@ -127,3 +127,23 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "15080" in page and "1.508e+04" not in page
     assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
     assert "Table 2: calibration history, liggghts" in page
+
+
+def test_measured_drafts_are_merged_on_the_conditions_both_have(tmp_path):
+    from analysis.study import measured_comparison
+
+    drafts = pd.DataFrame([{"rake_deg": r, "speed_m_s": 3.0, "depth_m": 0.2,
+                            "draft_mean_n": d, "draft_ci95_n": 100.0}
+                           for r, d in ((10, 1100.0), (20, 1300.0), (30, 1500.0))])
+    # SYNTHETIC measurements: two of the DEM's conditions (written as a user would, 0.20 for
+    # 0.2) and one the DEM did not run
+    measured = tmp_path / "measured.csv"
+    measured.write_text("rake_deg,speed_m_s,depth_m,draft_mean_n\n"
+                        "10,3.0,0.20,1000\n30,3,0.2,1200\n25,3.0,0.2,999\n")
+    table, summary = measured_comparison(drafts, measured)
+    assert table.rake_deg.tolist() == [10, 30]
+    assert table.error_fraction.tolist() == pytest.approx([0.10, 0.25])
+    assert summary["supplied"] and summary["conditions_compared"] == 2
+    assert summary["mean_absolute_error_fraction"] == pytest.approx(0.175)
+    _, none = measured_comparison(drafts, None)
+    assert not none["supplied"] and "no measured soil-bin data" in none["note"]
