@@ -85,8 +85,9 @@ def test_quick_dag_runs_through_the_scheduler(slurm_run, cluster):
     out = folder / "results" / "quick"
     assert (out / "report.html").is_file() and (out / "summary.json").is_file()
     # every engine run happened inside one of those SLURM jobs (the bookkeeping rules are
-    # localrules), LIGGGHTS through srun with PMIx, every pass on 2 ranks
-    records = [json.loads(p.read_text()) for p in out.rglob("provenance.json")]
+    # localrules), LIGGGHTS through srun with PMIx, every pass on 2 ranks; the calibrations'
+    # runs are in the shared store beside the config's folder
+    records = [json.loads(p.read_text()) for p in out.parent.rglob("provenance.json")]
     assert len(records) >= 10
     for record in records:
         assert record["slurm_job_id"] in jobs, record["log"]
