@@ -43,7 +43,10 @@ bin:                              # 2 m x 1 m x 0.8 m soil bin
   soil_depth_m: 0.8
 
 fill:
-  timestep_s: 4.0e-5              # Table 3
+  # The automatic step (timestep_safety x the contact duration of the smallest spheres,
+  # 9.06e-5 s here; 2.3 times fewer steps than Table 3's 4e-5 s, which timestep_s: 4.0e-5
+  # restores): the validation pass agreed at it and at half of it, within the intervals, at
+  # 1 and 0.75 x the radii (config/convergence.yaml, measured: README).
   insertion_volume_fraction: 0.3
   settle_kinetic_energy_j: 1.0e-4
   max_settle_time_s: 4.0
