@@ -201,7 +201,7 @@ class Plan:
         return {name: f"{self.out}/shear_box/{name}/shear.csv" for name in self.normal_stresses}
 
     def shear_curves_by_stress(self) -> dict[float, str]:
-        return {s: f"{self.out}/shear_box/{name}/shear.csv" for name, s in self.normal_stresses.items()}
+        return {self.normal_stresses[name]: path for name, path in self.shear_curves().items()}
 
     def model_sections(self, engine: str) -> dict[str, dict]:
         """The config sections an engine's calibrated model is built from."""
@@ -261,14 +261,17 @@ class Plan:
     def has_cad(self) -> bool:
         return "cad" in self.cfg["tool"]
 
+    @property
+    def _own_tool(self) -> dict:
+        """The config's own tool (Fig. 2): its rake at the swept geometry's first values."""
+        return {"rake_deg": self.cfg["tool"]["geometry"]["rake_deg"], **self.reference}
+
     @functools.cached_property
     def tools(self) -> dict[str, dict]:
-        """One parametric sweep per rake angle and swept geometry, and the config's own tool
-        (Fig. 2: its rake at the swept geometry's first values)."""
-        own = {"rake_deg": self.cfg["tool"]["geometry"]["rake_deg"], **self.reference}
+        """One parametric sweep per rake angle and swept geometry, and the config's own tool."""
         return {tool_name(self.study, c): {**condition_config(self.cfg, c)["tool"]["geometry"],
                                           "rake_deg": c["rake_deg"]}
-                for c in (own, *self.conditions.values())}
+                for c in (self._own_tool, *self.conditions.values())}
 
     def sweep_mesh(self, tool: str) -> str:
         return f"{self.out}/meshes/{tool}/sweep.stl"
@@ -278,7 +281,7 @@ class Plan:
         """The mesh of Fig. 2: the user's CAD tool, or the config's own sweep."""
         if self.has_cad:
             return f"{self.out}/meshes/cad/tool.stl"
-        return self.sweep_mesh(next(iter(self.tools)))
+        return self.sweep_mesh(tool_name(self.study, self._own_tool))
 
     @property
     def tool_title(self) -> str:

@@ -57,9 +57,12 @@ def reference(study: dict) -> dict:
     return {label(path): values[0] for path, values in study.get("sweep", {}).items()}
 
 
-def _in_bin(config: dict) -> dict:
-    """The config as the bin's engines run it: its spheres scaled (contact.scaled_spheres)."""
-    config = copy.deepcopy(config)
+def _in_bin(config: dict, condition: dict, prefixes: tuple[str, ...] = ("",)) -> dict:
+    """A copy of ``config`` with the condition's values of the swept keys under ``prefixes``
+    in place, and its spheres scaled as the bin's engines run them (contact.scaled_spheres)."""
+    config = with_values(config, {path: condition[label(path)]
+                                  for path in config["study"].get("sweep", {})
+                                  if path.startswith(prefixes)})
     config["particles"], config["contact"], config["fill"] = scaled_spheres(
         config["particles"], config["contact"], config["fill"])
     return config
@@ -67,16 +70,13 @@ def _in_bin(config: dict) -> dict:
 
 def condition_config(config: dict, condition: dict) -> dict:
     """The config a pass of ``condition`` runs with: its swept values in place."""
-    return _in_bin(with_values(config, {path: condition[label(path)]
-                                        for path in config["study"].get("sweep", {})}))
+    return _in_bin(config, condition)
 
 
 def bed_config(config: dict, condition: dict) -> dict:
     """The config the bed of a condition's pass is settled with: its swept soil and particle
     values in place, the others (which only the passes use) not."""
-    return _in_bin(with_values(config, {path: condition[label(path)]
-                                        for path in config["study"].get("sweep", {})
-                                        if path.startswith(BED_PREFIXES)}))
+    return _in_bin(config, condition, BED_PREFIXES)
 
 
 def _labels(study: dict, prefix) -> list[str]:

@@ -33,9 +33,11 @@ def _polydata(points: np.ndarray, triangles: np.ndarray):
 def edge_report(points: np.ndarray, triangles: np.ndarray) -> dict:
     """Counts of boundary, non-manifold and wrongly oriented edges: the first two VTK's
     feature edges; the orientation, which VTK does not count, from the directed edges."""
+    mesh = _polydata(points, triangles)
+
     def count(kind: str) -> int:
         flags = {f"{k}_edges": k == kind for k in ("boundary", "non_manifold", "feature", "manifold")}
-        return int(_polydata(points, triangles).extract_feature_edges(**flags).n_cells)
+        return int(mesh.extract_feature_edges(**flags).n_cells)
 
     directed, keys, _ = _edges(triangles)
     _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
