@@ -16,7 +16,8 @@ from calibration.materials import specimen, yade_material
 from calibration.mohr import fit_coulomb
 from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, read_table, write_csv, write_json
-from dempipe.soil_model import liggghts_material, liggghts_seeds, soil_model_context, timestep
+from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks,
+                                soil_model_context, timestep)
 from dempipe.stage import render_input
 from meshes.surface import grid_quad, write_stl
 
@@ -111,9 +112,7 @@ def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, mo
         "cloud_hi_xy": side * (1 - 1e-3),
         "cloud_hi_z": box["cloud_height"],
         "deposition_steps": round(2 * math.sqrt(2 * box["cloud_height"] / 9.81) / dt),
-        "ke_threshold": fill["settle_kinetic_energy_j"],
-        "steps_per_check": max(1, round(fill["check_interval_s"] / dt)),
-        "max_checks": max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"])),
+        **settle_checks(fill, dt),
         "shear_velocity": shear_box["shear_velocity_m_s"],
         "shear_steps": shear_steps,
         # the unconfined column (liggghts/column.in.j2) stands this long under gravity

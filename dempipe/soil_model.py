@@ -96,6 +96,17 @@ def timestep(particles: dict, contact_cfg: dict, fill: dict) -> float:
     return contact.liggghts_timestep(particles, contact_cfg, fill["timestep_safety"])
 
 
+def settle_checks(fill: dict, dt: float) -> dict:
+    """How a LIGGGHTS deck settles (``liggghts/settle.in.j2``): in checks every
+    ``fill.check_interval_s`` until the kinetic energy is below its threshold, at most
+    ``fill.max_settle_time_s``."""
+    return {
+        "ke_threshold": fill["settle_kinetic_energy_j"],
+        "steps_per_check": max(1, round(fill["check_interval_s"] / dt)),
+        "max_checks": max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"])),
+    }
+
+
 def read_soil_model(material_path) -> dict:
     """The calibrated LIGGGHTS soil (``liggghts_material``) of a calibration's material file."""
     return read_json(material_path)["liggghts"]

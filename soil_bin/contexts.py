@@ -4,7 +4,7 @@ derived from a validated config and the calibrated LIGGGHTS soil."""
 from __future__ import annotations
 
 from dempipe import contact
-from dempipe.soil_model import liggghts_seeds, soil_model_context, timestep
+from dempipe.soil_model import liggghts_seeds, settle_checks, soil_model_context, timestep
 
 
 def bin_context(particles: dict, contact_cfg: dict, model: dict, bin_cfg: dict,
@@ -80,9 +80,7 @@ def _compaction_plate(particles: dict, model: dict, bin_cfg: dict, dt: float) ->
 def _settling(fill: dict, dt: float) -> dict:
     """Context of ``liggghts/settle.in.j2``: settle in checks until the bed is at rest."""
     return {
-        "ke_threshold": fill["settle_kinetic_energy_j"],
-        "steps_per_check": max(1, round(fill["check_interval_s"] / dt)),
-        "max_checks": max(1, round(fill["max_settle_time_s"] / fill["check_interval_s"])),
+        **settle_checks(fill, dt),
         "particles_file": "particles.txt",
         "restart_file": "settled.restart",
     }
