@@ -6,9 +6,18 @@ from dempipe import contact
 
 
 def initial_micro(section: dict) -> dict:
-    """The micro-parameters a calibration starts from: the friction of its config section
-    (``contact``, Table 3, for YADE; ``liggghts_soil`` for LIGGGHTS) at strength factor 1."""
+    """The micro-parameters of a config section as it stands: its friction (``contact``,
+    Table 3, for YADE; ``liggghts_soil`` for LIGGGHTS) at strength factor 1."""
     return {"friction": section["friction"], "strength_scale": 1.0}
+
+
+def start_micro(config: dict, engine: str) -> dict:
+    """Where an engine's calibration loop starts: ``calibration.start`` for YADE when given,
+    else the engine's config section as it stands."""
+    if engine == "yade":
+        start = config["calibration"].get("start")
+        return dict(start) if start else initial_micro(config["contact"])
+    return initial_micro(config["liggghts_soil"])
 
 
 def yade_material(particles: dict, contact_cfg: dict, bond: dict, micro: dict) -> dict:

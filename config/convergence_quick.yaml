@@ -60,7 +60,11 @@ calibration:
       friction_angle_deg: 32
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
-  max_iterations: 6
+  max_iterations: 4
+  # as config/quick.yaml (the two share their calibrations)
+  start:
+    friction: 0.17
+    strength_scale: 37.0
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)

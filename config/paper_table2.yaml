@@ -75,7 +75,7 @@ calibration:
       sigma1_pa: [5832, 34945]
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
-  max_iterations: 8
+  max_iterations: 4
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)

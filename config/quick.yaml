@@ -60,7 +60,12 @@ calibration:
       friction_angle_deg: 32
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
-  max_iterations: 6
+  max_iterations: 4
+  # where an earlier run of this loop converged, in its 6th round from Table 3's values
+  # (friction 0.3, factor 1: c ~ 0, phi 43.8 deg): c = 6632 Pa, phi = 32.63 deg, measured
+  start:
+    friction: 0.17
+    strength_scale: 37.0
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)

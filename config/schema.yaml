@@ -241,7 +241,25 @@ properties:
                 items: {type: number, minimum: 0, maximum: 1.0e+9}
       friction_angle_tolerance_deg: {type: number, exclusiveMinimum: 0, maximum: 20, default: 1.0}
       cohesion_tolerance_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1}
-      max_iterations: {type: integer, minimum: 1, maximum: 30}
+      max_iterations:
+        description: >-
+          Rounds of the loop (each round runs every specimen of one set of micro-parameters
+          side by side). At most 4: a calibration that needs more should start nearer (start).
+        type: integer
+        minimum: 1
+        maximum: 4
+      start:
+        description: >-
+          Micro-parameters the YADE loop starts from: the inter-particle friction and the
+          factor on both bond strengths. Without it the loop starts at contact.friction and
+          the bond section's strengths (factor 1). An earlier calibration's answer for a
+          related soil is the usual start.
+        type: object
+        additionalProperties: false
+        required: [friction, strength_scale]
+        properties:
+          friction: {type: number, minimum: 0, maximum: 2}
+          strength_scale: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
       specimens_per_stress:
         description: >-
           Virtual test specimens (packing seeds seed, seed + 1, ...) at each confining or
@@ -301,10 +319,10 @@ properties:
         minimum: 100
         maximum: 1.0e+6
       max_iterations:
-        description: Iteration limit of the LIGGGHTS calibration (default calibration.max_iterations).
+        description: Rounds of the LIGGGHTS calibration (default calibration.max_iterations).
         type: integer
         minimum: 1
-        maximum: 30
+        maximum: 4
       friction_min: {type: number, minimum: 0, maximum: 2, default: 0.001}
       friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
       cohesion_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3}

@@ -76,7 +76,7 @@ calibration:
       friction_angle_deg: 32
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
-  max_iterations: 8
+  max_iterations: 4
 
 size_study:
   particle_factors: [0.5, 1, 2]

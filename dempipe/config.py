@@ -244,10 +244,18 @@ def _calibration_checks(calibration: dict, contact_cfg: dict) -> list[str]:
     elif lab and any(s1 <= s3 for s3, s1 in zip(lab["sigma3_pa"], lab["sigma1_pa"])):
         problems.append("calibration.target.lab_triaxial.sigma1_pa: value "
                         f"{lab['sigma1_pa']} is not allowed; allowed: each above its sigma3")
+    start = calibration.get("start")
+    friction_key, friction = (("calibration.start.friction", start["friction"]) if start
+                              else ("contact.friction", contact_cfg["friction"]))
     low, high = calibration["friction_min"], calibration["friction_max"]
-    if not low <= contact_cfg["friction"] <= high:
-        problems.append(f"contact.friction: value {contact_cfg['friction']} lies outside "
+    if not low <= friction <= high:
+        problems.append(f"{friction_key}: value {friction} lies outside "
                         f"calibration.friction_min/max = [{low}, {high}]; allowed: inside them")
+    low, high = calibration["bond_strength_scale_min"], calibration["bond_strength_scale_max"]
+    if start and not low <= start["strength_scale"] <= high:
+        problems.append(f"calibration.start.strength_scale: value {start['strength_scale']} lies "
+                        f"outside calibration.bond_strength_scale_min/max = [{low}, {high}]; "
+                        "allowed: inside them")
     return problems
 
 

@@ -168,6 +168,11 @@ def test_yaml_number_without_dot_gets_a_hint(tmp_path, paper_raw):
     (lambda c: c["triaxial"].update(strain_rate_1_s=1.0), "inertial number"),
     (lambda c: c.update(size_study={"particle_factors": [0.5, 1, 4]}), "include 1 and 2"),
     (lambda c: c.update(size_study={"particle_factors": [2, 1, 0.5]}), "strictly increasing"),
+    (lambda c: c["calibration"].update(start={"friction": 1.8, "strength_scale": 30.0}),
+     r"calibration\.start\.friction: value 1\.8 lies outside"),
+    (lambda c: c["calibration"].update(start={"friction": 0.2, "strength_scale": 2.0e+4}),
+     r"calibration\.start\.strength_scale: value 20000\.0 lies outside"),
+    (lambda c: c["calibration"].update(max_iterations=5), r"calibration\.max_iterations: value 5"),
 ])
 def test_cross_checks(raw, change, message):
     change(raw)
@@ -227,6 +232,8 @@ def test_bad_calibration_targets(raw, target, message):
 
 
 def test_initial_friction_must_lie_inside_the_search_bounds(raw):
+    # without a start, the loop starts at the contact's friction
+    del raw["calibration"]["start"]
     raw["calibration"]["friction_max"] = 0.2
     with pytest.raises(ConfigError, match=r"contact\.friction: value 0\.3 lies outside"):
         validate_config(raw)

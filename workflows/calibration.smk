@@ -4,7 +4,7 @@
 # packing; LIGGGHTS: direct shear box on the bin's hysteresis soil. Each stress is tested on
 # calibration.specimens_per_stress packings (seeds), all in one Coulomb fit.
 from calibration.iteration import fit_iteration, write_history, write_next_micro
-from calibration.materials import initial_micro
+from calibration.materials import start_micro
 from calibration.shear_box import render_liggghts_shear_box, tabulate_shear
 from calibration.triaxial import render_triaxial, tabulate_runs, write_run_summary
 from dempipe.atomic import write_json
@@ -15,7 +15,7 @@ rule calibration_start:
     output:
         micro=f"{CALIBRATION}/iter0/micro.json",
     params:
-        micro=lambda wildcards: initial_micro(CFG[{"yade": "contact", "liggghts": "liggghts_soil"}[wildcards.engine]]),
+        micro=lambda wildcards: start_micro(CFG, wildcards.engine),
     log:
         f"{OUT}/logs/calibration_start/{{engine}}/{{calibration_key}}.log",
     run:
