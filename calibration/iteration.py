@@ -153,9 +153,3 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
 def chosen_iteration_dir(material_path, calibration_dir) -> Path:
     """The folder of the iteration the calibration chose (see write_history)."""
     return Path(calibration_dir) / f"iter{read_json(material_path)['chosen_iteration']}"
-
-
-def read_micro(path) -> dict:
-    """The micro-parameters of an iteration's micro.json or of a calibration's material.json."""
-    record = read_json(path)
-    return record.get("micro", record)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dempipe import contact
+from dempipe.atomic import read_json
 
 
 def initial_micro(section: dict) -> dict:
@@ -48,3 +49,9 @@ def specimen(seed: int, particles: dict, count: int) -> dict:
                                    particles["size_classes"])
     return {"seed": seed, "class_radii": radii, "class_counts": contact.class_counts(radii, count)}
 
+
+
+def read_micro(path) -> dict:
+    """The micro-parameters of an iteration's micro.json or of a calibration's material.json."""
+    record = read_json(path)
+    return record.get("micro", record)

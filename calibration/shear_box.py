@@ -12,13 +12,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from calibration.materials import specimen, yade_material
+from calibration.materials import read_micro, specimen, yade_material
 from calibration.mohr import fit_coulomb
 from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, read_table, write_csv, write_json
 from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks,
                                 soil_model_context, timestep)
-from dempipe.stage import render_input
+from dempipe.stage import prepare_and_run, render_input
 from meshes.surface import grid_quad, write_stl
 
 SHEAR_COLUMNS = ("shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_displacement_m")
@@ -184,6 +184,35 @@ def render_liggghts_shear_box(micro_path, out, *, seed: int, particles: dict, co
         write_stl(Path(out).with_name(name), points, triangles)
     render_input(LIGGGHTS_SPECIMEN_TEMPLATES[test], context, out)
     return context
+
+
+def run_liggghts_shear_box(files: dict, logs: dict, *, setup: dict, seed: int,
+                           time_limit_s: float, launcher: str = "mpirun") -> dict:
+    """One LIGGGHTS shear box in one job: deck and box meshes rendered (kept), then LIGGGHTS.
+    ``files``: ``micro`` in; ``deck``, ``meshes`` (lower, upper, lid), ``curve``, ``provenance``
+    out. ``setup``: ``particles``, ``contact``, ``liggghts_soil``, ``shear_box`` (at the
+    specimen's size), ``fill``, ``normal_stress``."""
+    return prepare_and_run(
+        logs["prepare"],
+        lambda: render_liggghts_shear_box(files["micro"], files["deck"], seed=seed, **setup),
+        "liggghts", files["deck"], outputs={"curve_file": files["curve"]},
+        inputs=dict(zip(("lower_file", "upper_file", "lid_file"), files["meshes"])),
+        log_path=logs["engine"], provenance_path=files["provenance"], seed=seed,
+        time_limit_s=time_limit_s, launcher=launcher)
+
+
+def run_shear_box(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,
+                  threads: int = 1) -> dict:
+    """One YADE shear box in one job: script rendered (kept), then YADE. ``files``: ``micro``
+    (an iteration's micro.json or a calibration's material.json) in; ``script``, ``curve``,
+    ``provenance`` out. ``setup``: ``particles``, ``contact``, ``bond``, ``shear_box``,
+    ``triaxial``, ``normal_stress``."""
+    return prepare_and_run(
+        logs["prepare"],
+        lambda: render_shear_box(read_micro(files["micro"]), files["script"], seed=seed, **setup),
+        "yade", files["script"], outputs={"curve_file": files["curve"]},
+        log_path=logs["engine"], provenance_path=files["provenance"], seed=seed,
+        time_limit_s=time_limit_s, threads=threads)
 
 
 def read_shear_curve(path) -> pd.DataFrame:

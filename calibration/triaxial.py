@@ -6,7 +6,7 @@ import pandas as pd
 
 from calibration.materials import specimen, yade_material
 from dempipe.atomic import read_json, read_table, write_csv, write_json
-from dempipe.stage import render_input
+from dempipe.stage import prepare_and_run, render_input
 
 CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
                  "porosity", "intact_bonds", "unbalanced_force")
@@ -87,3 +87,19 @@ def render_triaxial(micro_path, out, *, seed: int, particles: dict, contact: dic
     material = yade_material(particles, contact, bond, read_json(micro_path))
     render_input("yade/triaxial.py.j2", triaxial_context(seed, particles, material, triaxial,
                                                          pressure), out)
+
+
+def run_triaxial(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,
+                 threads: int = 1) -> dict:
+    """One triaxial test in one job: the script rendered (kept, to read and diff), YADE, the
+    run's summary. ``files``: ``micro`` in; ``script``, ``curve``, ``spheres``, ``bonds``,
+    ``provenance``, ``summary`` out. ``logs``: ``prepare``, ``engine``. ``setup``:
+    ``particles``, ``contact``, ``bond``, ``triaxial`` (at the specimen's size), ``pressure``."""
+    prepare_and_run(
+        logs["prepare"], lambda: render_triaxial(files["micro"], files["script"], seed=seed, **setup),
+        "yade", files["script"],
+        outputs={"curve_file": files["curve"], "spheres_file": files["spheres"],
+                 "bonds_file": files["bonds"]},
+        log_path=logs["engine"], provenance_path=files["provenance"], seed=seed,
+        time_limit_s=time_limit_s, threads=threads)
+    return write_run_summary(files["curve"], files["provenance"], files["summary"])

@@ -163,6 +163,30 @@ class Plan:
                   for name, info in runs.items()}
         return {**checks, **starts}
 
+    def specimen_setup(self, engine: str, specimen: str) -> dict:
+        """What rendering a calibration specimen takes, besides its seed and micro-parameters
+        (``calibration.triaxial.run_triaxial``, ``calibration.shear_box.run_liggghts_shear_box``)."""
+        info, cfg = self.specimen_info[engine][specimen], self.cfg
+        if engine == "yade":
+            return {"particles": cfg["particles"], "contact": cfg["contact"], "bond": cfg["bond"],
+                    "triaxial": sized(cfg["triaxial"], info), "pressure": info["stress"]}
+        return {"particles": cfg["particles"], "contact": cfg["contact"],
+                "liggghts_soil": cfg["liggghts_soil"], "shear_box": sized(cfg["shear_box"], info),
+                "fill": cfg["fill"], "normal_stress": info["stress"]}
+
+    def box_setup(self, box_run: str) -> dict:
+        """What rendering a YADE shear box takes (``calibration.shear_box.run_shear_box``)."""
+        info, cfg = self.box_runs[box_run], self.cfg
+        return {"particles": cfg["particles"], "contact": cfg["contact"], "bond": cfg["bond"],
+                "shear_box": sized(cfg["shear_box"], info), "triaxial": cfg["triaxial"],
+                "normal_stress": info["stress"]}
+
+    def bed_setup(self, bed: str) -> dict:
+        """What filling and correcting a bed take (``soil_bin.bed``)."""
+        config = self.beds[bed]["config"]
+        return {"particles": config["particles"], "contact": config["contact"],
+                "soil": config["soil"], "bin_cfg": self.cfg["bin"], "fill": config["fill"]}
+
     def calibration_key(self, engine: str) -> str:
         return calibration_key(self.cfg, engine, self.target)
 
@@ -302,6 +326,17 @@ class Plan:
     def pass_config(self, condition: str) -> dict:
         """The config of a pass's condition, its swept values in place."""
         return condition_config(self.cfg, self.conditions[condition])
+
+    def pass_setup(self, condition: str) -> dict:
+        """What placing the tool and rendering the deck of a pass of ``condition`` take
+        (``soil_bin.passes.run_pass``): the pass ends two of its largest diameters short of
+        the far wall, and the tool starts one largest radius clear of the spheres."""
+        config = self.pass_config(condition)
+        radius = config["particles"]["radius_max_m"]
+        return {"bin_cfg": self.cfg["bin"], "depth": self.conditions[condition]["depth_m"],
+                "gap": radius, "particles": config["particles"], "contact": config["contact"],
+                "fill": config["fill"], "passes": self.cfg["passes"],
+                "speed": self.conditions[condition]["speed_m_s"], "end_clearance": 2 * radius}
 
     def mean_diameter_m(self, condition: str) -> float:
         """The bin's mean sphere diameter in a pass of ``condition`` (radius_scale applied)."""

@@ -9,7 +9,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from typing import Callable
+
 from dempipe.atomic import read_json, write_json
+from dempipe.joblog import job_log
 from dempipe.render import render_to
 from dempipe.runner import run_engine
 
@@ -46,3 +49,13 @@ def run_input(engine: str, input_path: str | Path, *, outputs: dict[str, str | P
         log_path=log_path, provenance_path=provenance_path, parameters=context, seed=seed,
         time_limit_s=time_limit_s, threads=threads, ranks=ranks, launcher=launcher,
     )
+
+
+def prepare_and_run(prepare_log, prepare: Callable[[], object], engine: str, input_path,
+                    **run) -> dict:
+    """``prepare()`` (render the input, place a tool: seconds of Python, logged to
+    ``prepare_log``), then ``run_input(engine, input_path, **run)``: one job, not one for each,
+    since a job's start costs more than the rendering."""
+    with job_log(prepare_log, f"prepare {Path(input_path).name}"):
+        prepare()
+    return run_input(engine, input_path, **run)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from dempipe.atomic import read_json, write_json
 from dempipe.soil_model import read_soil_model
-from dempipe.stage import render_input, run_input
+from dempipe.stage import prepare_and_run, render_input
 from meshes.surface import grid_quad, write_stl
 from soil_bin.contexts import corrected_density, densify_context, fill_context
 from soil_bin.packing import tabulate_bed
@@ -34,36 +34,76 @@ def render_densify(material_path, packing_path, out, *, particles: dict, contact
         solid_density=density), out)
 
 
+def _measure(files: dict, setup: dict) -> dict:
+    return tabulate_bed(files["particles"], files["packing"], files["profile"],
+                        length=setup["bin_cfg"]["length_m"], width=setup["bin_cfg"]["width_m"],
+                        target_bulk_density=setup["soil"]["bulk_density_kg_m3"],
+                        slice_height=setup["particles"]["radius_min_m"])
+
+
+def fill_bed(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,
+             ranks: int = 1, launcher: str = "mpirun") -> dict:
+    """Fill, settle and compact a bed in one job: the deck and the plate rendered (kept),
+    LIGGGHTS, then the packing measured. ``files``: ``material`` in; ``deck``, ``plate``,
+    ``particles``, ``restart``, ``provenance``, ``packing``, ``profile`` out. ``logs``:
+    ``prepare``, ``engine``. ``setup``: ``particles``, ``contact``, ``soil``, ``bin_cfg``,
+    ``fill`` (``dempipe.plan.Plan.bed_setup``)."""
+    record = prepare_and_run(
+        logs["prepare"], lambda: render_fill(files["material"], files["deck"], seed=seed, **setup),
+        "liggghts", files["deck"],
+        outputs={"particles_file": files["particles"], "restart_file": files["restart"]},
+        inputs={"plate_file": files["plate"]}, log_path=logs["engine"],
+        provenance_path=files["provenance"], seed=seed, time_limit_s=time_limit_s, ranks=ranks,
+        launcher=launcher)
+    return {"record": record, "packing": _measure(files, setup)}
+
+
+def correct_bed(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,
+                ranks: int = 1, launcher: str = "mpirun") -> dict:
+    """Correct a filled bed's solid density to the target bulk density in one job, then
+    measure it again. ``files``: ``material``, ``fill_packing``, ``fill_restart`` in; ``deck``,
+    ``particles``, ``restart``, ``provenance``, ``packing``, ``profile`` out."""
+    def prepare():
+        render_densify(files["material"], files["fill_packing"], files["deck"],
+                       particles=setup["particles"], contact=setup["contact"],
+                       bin_cfg=setup["bin_cfg"], fill=setup["fill"],
+                       target_bulk_density=setup["soil"]["bulk_density_kg_m3"])
+
+    record = prepare_and_run(
+        logs["prepare"], prepare, "liggghts", files["deck"],
+        outputs={"particles_file": files["particles"], "restart_file": files["restart"]},
+        inputs={"restart_in": files["fill_restart"]}, log_path=logs["engine"],
+        provenance_path=files["provenance"], seed=seed, time_limit_s=time_limit_s, ranks=ranks,
+        launcher=launcher)
+    return {"record": record, "packing": _measure(files, setup)}
+
+
+# the leaves of a bed step's folder (the workflow's rules name the same)
+STEP_FILES = {"particles": "particles.txt", "restart": "settled.restart",
+              "provenance": "provenance.json", "packing": "packing.json",
+              "profile": "solid_fraction_profile.csv"}
+
+
 def settle_bed(folder, *, material_path, seed: int, particles: dict, contact: dict, soil: dict,
                bin_cfg: dict, fill: dict, time_limit_s: float) -> dict:
-    """Fill, measure, density-correct and measure again a bed in ``folder``, in one process.
-
-    The workflow runs these four steps as separate jobs (workflows/soil_bin.smk); the tests
-    and benchmarks, which want one bed, call this. Returns each step's record and packing."""
+    """Fill and correct a bed in ``folder`` (``fill/``, ``corrected/``), in one process, for
+    the tests and benchmarks that want one bed. Returns each step's folder, record, packing."""
     folder = Path(folder)
-    bed = dict(length=bin_cfg["length_m"], width=bin_cfg["width_m"],
-               target_bulk_density=soil["bulk_density_kg_m3"],
-               slice_height=particles["radius_min_m"])
+    setup = dict(particles=particles, contact=contact, soil=soil, bin_cfg=bin_cfg, fill=fill)
+    filled, corrected = folder / "fill", folder / "corrected"
+
+    def files(out: Path, **more) -> dict:
+        return {"material": material_path, **{k: out / leaf for k, leaf in STEP_FILES.items()}, **more}
+
     steps = {}
-    for step in ("fill", "corrected"):
-        out = folder / step
-        if step == "fill":
-            render_fill(material_path, out / "fill.in", seed=seed, particles=particles,
-                        contact=contact, soil=soil, bin_cfg=bin_cfg, fill=fill)
-            deck, inputs = out / "fill.in", {"plate_file": out / "plate.stl"}
-        else:
-            render_densify(material_path, folder / "fill" / "packing.json", out / "densify.in",
-                           particles=particles, contact=contact, bin_cfg=bin_cfg, fill=fill,
-                           target_bulk_density=soil["bulk_density_kg_m3"])
-            deck, inputs = out / "densify.in", {"restart_in": folder / "fill" / "settled.restart"}
-        record = run_input("liggghts", deck, outputs={"particles_file": out / "particles.txt",
-                                                      "restart_file": out / "settled.restart"},
-                           inputs=inputs, log_path=out / "run.log",
-                           provenance_path=out / "provenance.json", seed=seed,
-                           time_limit_s=time_limit_s)
-        packing = tabulate_bed(out / "particles.txt", out / "packing.json",
-                               out / "solid_fraction_profile.csv", **bed)
-        steps[step] = {"folder": out, "record": record, "packing": packing}
+    for step, out, run, extra in (
+            ("fill", filled, fill_bed, {"deck": filled / "fill.in", "plate": filled / "plate.stl"}),
+            ("corrected", corrected, correct_bed,
+             {"deck": corrected / "densify.in", "fill_packing": filled / "packing.json",
+              "fill_restart": filled / "settled.restart"})):
+        result = run(files(out, **extra), {"prepare": out / "prepare.log", "engine": out / "run.log"},
+                     setup=setup, seed=seed, time_limit_s=time_limit_s)
+        steps[step] = {"folder": out, **result}
     return steps
 
 

@@ -43,6 +43,39 @@ def test_every_pass_has_its_mesh_and_its_bed(quick_raw):
     assert plan.tool_mesh in plan.meshes
 
 
+def test_the_setups_of_a_pass_and_its_bed_carry_the_swept_sphere_size(quick_raw):
+    quick_raw["study"]["sweep"] = {"particles.radius_scale": [1.0, 0.5]}
+    plan = plan_of(quick_raw)
+    radius = quick_raw["particles"]["radius_max_m"]
+    for name, condition in plan.conditions.items():
+        scale = condition["radius_scale"]
+        setup = plan.pass_setup(name)
+        assert setup["particles"]["radius_max_m"] == pytest.approx(radius * scale)
+        # the tool starts one largest radius clear of the spheres, the pass ends two short of
+        # the far wall, in the spheres of that pass (contact.scaled_spheres scales the radii)
+        assert setup["gap"] == pytest.approx(radius * scale) == setup["end_clearance"] / 2
+        assert (setup["depth"], setup["speed"]) == (condition["depth_m"], condition["speed_m_s"])
+    radii = sorted({plan.bed_setup(bed)["particles"]["radius_max_m"] for bed in plan.beds})
+    assert radii == pytest.approx([radius / 2, radius])
+
+
+def test_a_specimen_setup_is_its_own_size_and_stress(quick_raw):
+    quick_raw["size_study"] = {"particle_factors": [1, 2]}
+    plan = plan_of(quick_raw)
+    for engine, section, key in (("yade", "triaxial", "pressure"),
+                                 ("liggghts", "shear_box", "normal_stress")):
+        for name, info in plan.specimen_info[engine].items():
+            setup = plan.specimen_setup(engine, name)
+            assert setup[section]["specimen_particles"] == info["particles"]
+            assert setup[key] == info["stress"]
+        sizes = {plan.specimen_setup(engine, n)[section]["specimen_particles"]
+                 for n in plan.specimen_info[engine]}
+        assert len(sizes) == 2
+    for run, info in plan.box_runs.items():
+        assert plan.box_setup(run)["normal_stress"] == info["stress"]
+        assert plan.box_setup(run)["shear_box"]["specimen_particles"] == info["particles"]
+
+
 def test_a_sweep_multiplies_only_what_it_changes(quick_raw):
     quick_raw["study"]["sweep"] = {"tool.geometry.wing_span_m": [0.2, 0.3],
                                    "contact.tool_friction": [0.3, 0.6],

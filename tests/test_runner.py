@@ -20,7 +20,9 @@ import time
 
 import pytest
 
+from dempipe.atomic import write_json
 from dempipe.runner import ENGINES, EngineError, _LogWatcher, run_engine
+from dempipe.stage import context_path, prepare_and_run
 
 engine = pytest.mark.engine
 
@@ -259,6 +261,36 @@ def test_stub_success_moves_outputs_and_reads_markers(tmp_path, stubs):
     assert record["particles"] == 4 and record["steps"] == 10
     assert (out / "z.txt").read_text() == "0.25\n"
     assert leftovers(tmp_path) == ["provenance.json", "z.txt"]
+
+
+def test_prepare_and_run_renders_then_runs_in_one_call(tmp_path, stubs):
+    deck, out = tmp_path / "deck.in", tmp_path / "results"
+
+    def prepare():
+        # the rendered input and its context, as dempipe.stage.render_input leaves them
+        write_json(context_path(deck), {"z_file": "z.txt", "k": 2})
+        deck.write_text("write z.txt 0.5\nprint DEMPIPE particles 4\nprint DEMPIPE steps 10\n"
+                        "print DEMPIPE done\n")
+
+    record = prepare_and_run(out / "prepare.log", prepare, "liggghts", deck,
+                             outputs={"z_file": out / "z.txt"}, log_path=out / "run.log",
+                             provenance_path=out / "provenance.json", seed=3, time_limit_s=60)
+    assert (out / "z.txt").read_text() == "0.5\n" and record["parameters"]["k"] == 2
+    assert "prepare deck.in done in" in (out / "prepare.log").read_text()
+
+
+def test_a_failed_prepare_starts_no_engine(tmp_path, stubs):
+    out = tmp_path / "results"
+
+    def prepare():
+        raise ValueError("no such tool mesh")
+
+    with pytest.raises(ValueError, match="no such tool mesh"):
+        prepare_and_run(out / "prepare.log", prepare, "liggghts", tmp_path / "deck.in",
+                        outputs={"z_file": out / "z.txt"}, log_path=out / "run.log",
+                        provenance_path=out / "provenance.json", seed=3, time_limit_s=60)
+    assert "ValueError: no such tool mesh" in (out / "prepare.log").read_text()
+    assert leftovers(tmp_path) == ["prepare.log"]
 
 
 def test_progress_line_shows_percent_and_eta(capsys):

@@ -5,10 +5,9 @@
 # calibration.specimens_per_stress packings (seeds), all in one Coulomb fit.
 from calibration.iteration import fit_iteration, write_history, write_next_micro
 from calibration.materials import start_micro
-from calibration.shear_box import render_liggghts_shear_box, tabulate_shear
-from calibration.triaxial import render_triaxial, tabulate_runs, write_run_summary
+from calibration.shear_box import run_liggghts_shear_box, tabulate_shear
+from calibration.triaxial import run_triaxial, tabulate_runs
 from dempipe.atomic import write_json
-from dempipe.stage import run_input
 
 
 rule calibration_start:
@@ -38,50 +37,23 @@ rule calibration_propose:
         logged(log[0], rule, write_next_micro, input.fits, output.micro, target=params.target, settings=params.settings)
 
 
-rule render_triaxial:
+rule run_triaxial:
     input:
         micro=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/micro.json",
     output:
         script=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/triaxial.py",
         context=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/triaxial.py.context.json",
-    params:
-        seed=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["seed"],
-        particles=CFG["particles"],
-        contact=CFG["contact"],
-        bond=CFG["bond"],
-        triaxial=lambda wildcards: sized(CFG["triaxial"], PLAN.specimen_info["yade"][wildcards.specimen]),
-        pressure=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["stress"],
-    log:
-        f"{OUT}/logs/render_triaxial/iter{{iteration}}/{{specimen}}.log",
-    run:
-        logged(
-            log[0],
-            rule,
-            render_triaxial,
-            input.micro,
-            output.script,
-            seed=params.seed,
-            particles=params.particles,
-            contact=params.contact,
-            bond=params.bond,
-            triaxial=params.triaxial,
-            pressure=params.pressure,
-        )
-
-
-rule run_triaxial:
-    input:
-        script=rules.render_triaxial.output.script,
-        context=rules.render_triaxial.output.context,
-    output:
         curve=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/curve.csv",
         spheres=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/spheres.csv",
         bonds=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/bonds.csv",
         provenance=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/provenance.json",
+        summary=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/summary.json",
     params:
+        setup=lambda wildcards: PLAN.specimen_setup("yade", wildcards.specimen),
         seed=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["seed"],
     log:
-        f"{OUT}/logs/run_triaxial/iter{{iteration}}/{{specimen}}.log",
+        prepare=f"{OUT}/logs/run_triaxial/iter{{iteration}}/{{specimen}}.prepare.log",
+        engine=f"{OUT}/logs/run_triaxial/iter{{iteration}}/{{specimen}}.log",
     benchmark:
         f"{OUT}/benchmarks/run_triaxial/iter{{iteration}}/{{specimen}}.tsv"
     threads: CFG["engines"]["yade_threads"]
@@ -89,32 +61,7 @@ rule run_triaxial:
         runtime=RUNTIME_MIN,
         mem_mb=1000,
     run:
-        run_input(
-            "yade",
-            input.script,
-            outputs={
-                "curve_file": output.curve,
-                "spheres_file": output.spheres,
-                "bonds_file": output.bonds,
-            },
-            log_path=log[0],
-            provenance_path=output.provenance,
-            seed=params.seed,
-            time_limit_s=TIME_LIMIT_S,
-            threads=threads,
-        )
-
-
-rule triaxial_run_summary:
-    input:
-        curve=rules.run_triaxial.output.curve,
-        provenance=rules.run_triaxial.output.provenance,
-    output:
-        summary=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/{{specimen}}/summary.json",
-    log:
-        f"{OUT}/logs/triaxial_run_summary/iter{{iteration}}/{{specimen}}.log",
-    run:
-        logged(log[0], rule, write_run_summary, input.curve, input.provenance, output.summary)
+        run_triaxial({**input, **output}, {**log}, **params, time_limit_s=TIME_LIMIT_S, threads=threads)
 
 
 rule triaxial_strength:
@@ -128,52 +75,21 @@ rule triaxial_strength:
         logged(log[0], rule, tabulate_runs, input, output.table)
 
 
-rule render_liggghts_shear_box:
+rule run_liggghts_shear_box:
     input:
         micro=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/micro.json",
     output:
         deck=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear_box.in",
         context=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear_box.in.context.json",
         meshes=multiext(f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/", "lower.stl", "upper.stl", "lid.stl"),
-    params:
-        seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
-        particles=CFG["particles"],
-        contact=CFG["contact"],
-        liggghts_soil=CFG["liggghts_soil"],
-        shear_box=lambda wildcards: sized(CFG["shear_box"], PLAN.specimen_info["liggghts"][wildcards.specimen]),
-        fill=CFG["fill"],
-        stress=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["stress"],
-    log:
-        f"{OUT}/logs/render_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
-    run:
-        logged(
-            log[0],
-            rule,
-            render_liggghts_shear_box,
-            input.micro,
-            output.deck,
-            seed=params.seed,
-            particles=params.particles,
-            contact=params.contact,
-            liggghts_soil=params.liggghts_soil,
-            shear_box=params.shear_box,
-            fill=params.fill,
-            normal_stress=params.stress,
-        )
-
-
-rule run_liggghts_shear_box:
-    input:
-        deck=rules.render_liggghts_shear_box.output.deck,
-        context=rules.render_liggghts_shear_box.output.context,
-        meshes=rules.render_liggghts_shear_box.output.meshes,
-    output:
         curve=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear.txt",
         provenance=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/provenance.json",
     params:
+        setup=lambda wildcards: PLAN.specimen_setup("liggghts", wildcards.specimen),
         seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
     log:
-        f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
+        prepare=f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.prepare.log",
+        engine=f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
     benchmark:
         f"{OUT}/benchmarks/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.tsv"
     resources:
@@ -181,17 +97,7 @@ rule run_liggghts_shear_box:
         mem_mb=1000,
         mpi_launcher="mpirun",
     run:
-        run_input(
-            "liggghts",
-            input.deck,
-            outputs={"curve_file": output.curve},
-            inputs=dict(zip(("lower_file", "upper_file", "lid_file"), input.meshes)),
-            log_path=log[0],
-            provenance_path=output.provenance,
-            seed=params.seed,
-            time_limit_s=TIME_LIMIT_S,
-            launcher=resources.mpi_launcher,
-        )
+        run_liggghts_shear_box({**input, **output}, {**log}, **params, time_limit_s=TIME_LIMIT_S, launcher=resources.mpi_launcher)
 
 
 rule liggghts_shear_strength:

@@ -8,7 +8,7 @@ from calibration.loop import Settings
 from calibration.targets import resolve_target
 from dempipe.config import config_name, read_yaml, validate_config
 from dempipe.joblog import logged
-from dempipe.plan import CALIBRATIONS, ENGINES, TESTS, Plan, sized
+from dempipe.plan import CALIBRATIONS, ENGINES, TESTS, Plan
 
 # Each config file stands alone: without --configfile the paper's case is read, and a given
 # file is not merged onto it, so a key missing from a user's file is an error, not a default.
@@ -32,14 +32,6 @@ MEASURED = {key: str(Path(workflow.basedir) / path) for key, path in CFG.get("me
 
 wildcard_constraints:
     **PLAN.wildcard_constraints(),
-
-
-def pass_config(wildcards):
-    return PLAN.pass_config(wildcards.condition)
-
-
-def bed_config(wildcards):
-    return PLAN.beds[wildcards.soil]["config"]
 
 
 def tool_mesh(wildcards):

@@ -2,84 +2,31 @@
 # then the draft table, pooled over replicates. Every pass of a replicate reads its bed's
 # restart: each bin is settled once (per swept soil value).
 from analysis.draft import tabulate_drafts, write_pass_draft
-from dempipe.stage import run_input
-from soil_bin.passes import place_for_pass, render_pass
-
-
-rule place_tool:
-    input:
-        mesh=tool_mesh,
-        packing=lambda wildcards: f"{pass_bed(wildcards)}/packing.json",
-    output:
-        stl=f"{OUT}/passes/{{condition}}/{{replicate}}/tool.stl",
-        placement=f"{OUT}/passes/{{condition}}/{{replicate}}/tool.json",
-    params:
-        bin=CFG["bin"],
-        depth=lambda wildcards: PLAN.conditions[wildcards.condition]["depth_m"],
-        gap=lambda wildcards: pass_config(wildcards)["particles"]["radius_max_m"],
-    log:
-        f"{OUT}/logs/place_tool/{{condition}}/{{replicate}}.log",
-    run:
-        logged(
-            log[0],
-            rule,
-            place_for_pass,
-            input.mesh, input.packing, output.stl, bin_cfg=params.bin, depth=params.depth, gap=params.gap
-        )
-
-
-rule render_pass:
-    input:
-        material=PLAN.material("liggghts"),
-        stl=rules.place_tool.output.stl,
-        placement=rules.place_tool.output.placement,
-    output:
-        deck=f"{OUT}/passes/{{condition}}/{{replicate}}/pass.in",
-        context=f"{OUT}/passes/{{condition}}/{{replicate}}/pass.in.context.json",
-    params:
-        particles=lambda wildcards: pass_config(wildcards)["particles"],
-        contact=lambda wildcards: pass_config(wildcards)["contact"],
-        bin=CFG["bin"],
-        fill=lambda wildcards: pass_config(wildcards)["fill"],
-        passes=CFG["passes"],
-        speed=lambda wildcards: PLAN.conditions[wildcards.condition]["speed_m_s"],
-        end_clearance=lambda wildcards: 2 * pass_config(wildcards)["particles"]["radius_max_m"],
-    log:
-        f"{OUT}/logs/render_pass/{{condition}}/{{replicate}}.log",
-    run:
-        logged(
-            log[0],
-            rule,
-            render_pass,
-            input.material,
-            input.stl,
-            output.deck,
-            particles=params.particles,
-            contact=params.contact,
-            bin_cfg=params.bin,
-            fill=params.fill,
-            passes=params.passes,
-            speed=params.speed,
-            end_clearance=params.end_clearance,
-        )
+from soil_bin.passes import run_pass
 
 
 rule run_pass:
     input:
-        deck=rules.render_pass.output.deck,
-        context=rules.render_pass.output.context,
+        mesh=tool_mesh,
+        packing=lambda wildcards: f"{pass_bed(wildcards)}/packing.json",
+        material=PLAN.material("liggghts"),
         restart=lambda wildcards: f"{pass_bed(wildcards)}/settled.restart",
-        tool=rules.place_tool.output.stl,
     output:
+        stl=f"{OUT}/passes/{{condition}}/{{replicate}}/tool.stl",
+        placement=f"{OUT}/passes/{{condition}}/{{replicate}}/tool.json",
+        deck=f"{OUT}/passes/{{condition}}/{{replicate}}/pass.in",
+        context=f"{OUT}/passes/{{condition}}/{{replicate}}/pass.in.context.json",
         force=f"{OUT}/passes/{{condition}}/{{replicate}}/force.txt",
         # snapshots are large and only the pictures read them: kept until those are drawn
         snapshot=temp(f"{OUT}/passes/{{condition}}/{{replicate}}/snapshot.txt"),
         contacts=temp(f"{OUT}/passes/{{condition}}/{{replicate}}/contacts.txt"),
         provenance=f"{OUT}/passes/{{condition}}/{{replicate}}/provenance.json",
     params:
+        setup=lambda wildcards: PLAN.pass_setup(wildcards.condition),
         seed=lambda wildcards: PLAN.replicates[wildcards.replicate],
     log:
-        f"{OUT}/logs/run_pass/{{condition}}/{{replicate}}.log",
+        prepare=f"{OUT}/logs/run_pass/{{condition}}/{{replicate}}.prepare.log",
+        engine=f"{OUT}/logs/run_pass/{{condition}}/{{replicate}}.log",
     benchmark:
         f"{OUT}/benchmarks/run_pass/{{condition}}/{{replicate}}.tsv"
     threads: CFG["engines"]["liggghts_ranks"]
@@ -90,28 +37,13 @@ rule run_pass:
         tasks=CFG["engines"]["liggghts_ranks"],
         mpi_launcher="mpirun",
     run:
-        run_input(
-            "liggghts",
-            input.deck,
-            outputs={
-                "force_file": output.force,
-                "snapshot_file": output.snapshot,
-                "contacts_file": output.contacts,
-            },
-            inputs={"restart_file": input.restart, "tool_file": input.tool},
-            log_path=log[0],
-            provenance_path=output.provenance,
-            seed=params.seed,
-            time_limit_s=TIME_LIMIT_S,
-            ranks=resources.tasks,
-            launcher=resources.mpi_launcher,
-        )
+        run_pass({**input, **output}, {**log}, **params, time_limit_s=TIME_LIMIT_S, ranks=resources.tasks, launcher=resources.mpi_launcher)
 
 
 rule pass_draft:
     input:
         force=rules.run_pass.output.force,
-        tool=rules.place_tool.output.stl,
+        tool=rules.run_pass.output.stl,
     output:
         summary=f"{OUT}/passes/{{condition}}/{{replicate}}/draft.json",
     params:

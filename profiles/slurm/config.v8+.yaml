@@ -53,26 +53,14 @@ set-resources:
     mpi_launcher: "srun"
     tasks: 1
 
-# Engine jobs go to SLURM with the short rules that prepare and read them, as one job each
-# (a triaxial test, a shear box, a bed, a pass); each figure is a job of its own (merging
-# unconnected jobs with group-components makes the plugin ask for one node per part). The bookkeeping
-# rules of the calibration loop and the tables are `localrules` (Snakefile): seconds of
-# Python on the submitting host rather than a queue wait between engine jobs.
+# Each engine job renders its own input first. On SLURM a bed's fill and correction go as
+# one job, and a pass with its draft read-back; each figure is a job of its own (merging
+# unconnected jobs with group-components makes the plugin ask for one node per part). The
+# bookkeeping rules of the calibration loop and the tables are `localrules` (Snakefile):
+# seconds of Python on the submitting host rather than a queue wait between engine jobs.
 groups:
-  render_triaxial: triaxial
-  run_triaxial: triaxial
-  triaxial_run_summary: triaxial
-  render_liggghts_shear_box: liggghts_shear_box
-  run_liggghts_shear_box: liggghts_shear_box
-  render_shear_box: yade_shear_box
-  run_shear_box: yade_shear_box
-  render_fill: bed
   fill_bin: bed
-  bin_packing: bed
-  render_densify: bed
   densify_bin: bed
-  place_tool: pass
-  render_pass: pass
   run_pass: pass
   pass_draft: pass
   sweep_mesh: mesh
