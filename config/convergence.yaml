@@ -75,12 +75,13 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
-  # The YADE loop starts from the quick case's calibrated micro-parameters (friction 0.170,
-  # bond strengths x 37: c = 6632 Pa, phi = 32.63 deg at 10 and 40 kPa, measured); from
-  # Table 3's own values (c ~ 0, phi 43.5 deg at these stresses) it needs more than 4 rounds.
+  # Where the YADE loop starts. From Table 3's own values (friction 0.3, factor 1: c ~ 0,
+  # phi 43.5 deg at these stresses) it needs more than 4 rounds. At the quick case's answer
+  # (friction 0.17, bond strengths x 37) five of these nine specimens gave c = 15.2 +- 3.5 kPa,
+  # phi = 26.0 +- 7.7 deg (measured); the loop's own step from there is this start.
   start:
-    friction: 0.17
-    strength_scale: 37.0
+    friction: 0.245
+    strength_scale: 17.3
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
