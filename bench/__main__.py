@@ -216,7 +216,9 @@ def restart_reuse(results: Path) -> dict:
     per_pass = len(passes) * bed / beds + sum(passes)
     return {"bed_s": bed, "passes": len(passes), "passes_s": sum(passes),
             "one_bed_grid_s": shared, "bed_per_pass_grid_s": per_pass,
-            "saving_fraction": 1.0 - shared / per_pass}
+            "saving_fraction": 1.0 - shared / per_pass,
+            # what each replicate bed adds: its fill, its correction and its pass of every condition
+            "replicates": beds, "per_replicate_s": shared / beds}
 
 
 def workflow_times(out: Path, with_paper: bool) -> dict:
@@ -314,6 +316,9 @@ def workflow_rows(flow: dict) -> list:
              f"{paper_reuse['one_bed_grid_s']:.0f} s / {paper_reuse['bed_per_pass_grid_s']:.0f} s "
              f"(saves {100 * paper_reuse['saving_fraction']:.0f} %)", "saves",
              paper_reuse["saving_fraction"] > 0),
+            (f"paper grid: engine time of each of its {paper_reuse['replicates']} replicate beds "
+             "(fill, correction, its passes) (s)", f"{paper_reuse['per_replicate_s']:.0f}",
+             "reported", True),
             *dag_cost_rows("paper", flow["paper_dag_cost"], JOB_RATIO_TARGET),
         ]
     return rows
