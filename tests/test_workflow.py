@@ -130,7 +130,7 @@ def test_quick_dag_end_to_end(quick_run):
     assert bed["bulk_density_kg_m3"] == pytest.approx(bed["target_bulk_density_kg_m3"], rel=0.03)
     # The YADE calibration loop, run for real, reaches the paper's soil within its tolerance.
     cal = summary["calibration"]
-    assert cal["converged"] and cal["iterations"] <= 6
+    assert cal["converged"] and cal["iterations"] <= 4
     assert cal["yade_cohesion_pa"] == pytest.approx(7065, rel=0.10)
     assert cal["yade_friction_angle_deg"] == pytest.approx(32, abs=1.0)
     assert 0 < cal["shear_box_friction_angle_deg"] < 90
@@ -142,7 +142,7 @@ def test_quick_dag_end_to_end(quick_run):
     assert material["yade"]["normal_cohesion"] > 0 and material["micro"] == cal["micro"]
     # The LIGGGHTS loop ran the shear box on the bin's soil; the best iteration is reported.
     liggghts = json.loads((liggghts_dir / "material.json").read_text())
-    assert 1 <= liggghts["iterations"] <= 6 and liggghts["test"] == "shear_box"
+    assert 1 <= liggghts["iterations"] <= 4 and liggghts["test"] == "shear_box"
     assert 15 < cal["liggghts_friction_angle_deg"] < 50 and -5e3 < cal["liggghts_cohesion_pa"] < 30e3
     # both fits pool three specimens at each of the quick case's two stresses, with intervals
     assert cal["specimens_per_fit"] == {"yade": 6, "liggghts": 6}
