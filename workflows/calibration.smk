@@ -3,6 +3,8 @@
 # fits the Coulomb line and decides whether to go on. YADE: triaxial tests on the bonded
 # packing; LIGGGHTS: direct shear box on the bin's hysteresis soil. Each stress is tested on
 # calibration.specimens_per_stress packings (seeds), all in one Coulomb fit.
+# The loop's rounds follow one another, so its jobs go first (priority 1): a round left
+# waiting behind the passes would leave its later rounds for the end of the run, on one core.
 from calibration.iteration import fit_iteration, write_history, write_next_micro
 from calibration.materials import start_micro
 from calibration.shear_box import run_liggghts_shear_box, tabulate_shear
@@ -15,6 +17,7 @@ rule calibration_start:
         micro=f"{CALIBRATION}/iter0/micro.json",
     params:
         micro=lambda wildcards: start_micro(CFG, wildcards.engine),
+    priority: 1
     log:
         f"{OUT}/logs/calibration_start/{{engine}}/{{calibration_key}}.log",
     run:
@@ -31,6 +34,7 @@ rule calibration_propose:
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
+    priority: 1
     log:
         f"{OUT}/logs/calibration_propose/{{engine}}/{{calibration_key}}/iter{{iteration}}.log",
     run:
@@ -51,6 +55,7 @@ rule run_triaxial:
     params:
         setup=lambda wildcards: PLAN.specimen_setup("yade", wildcards.specimen),
         seed=lambda wildcards: PLAN.specimen_info["yade"][wildcards.specimen]["seed"],
+    priority: 1
     log:
         prepare=f"{OUT}/logs/run_triaxial/iter{{iteration}}/{{specimen}}.prepare.log",
         engine=f"{OUT}/logs/run_triaxial/iter{{iteration}}/{{specimen}}.log",
@@ -69,6 +74,7 @@ rule triaxial_strength:
         iteration_summaries,
     output:
         table=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/strength.csv",
+    priority: 1
     log:
         f"{OUT}/logs/triaxial_strength/iter{{iteration}}.log",
     run:
@@ -87,6 +93,7 @@ rule run_liggghts_shear_box:
     params:
         setup=lambda wildcards: PLAN.specimen_setup("liggghts", wildcards.specimen),
         seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
+    priority: 1
     log:
         prepare=f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.prepare.log",
         engine=f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
@@ -105,6 +112,7 @@ rule liggghts_shear_strength:
         unpack(liggghts_shear_curves),
     output:
         table=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/strength.csv",
+    priority: 1
     log:
         f"{OUT}/logs/liggghts_shear_strength/iter{{iteration}}.log",
     run:
@@ -120,6 +128,7 @@ checkpoint calibration_fit:
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
+    priority: 1
     log:
         f"{OUT}/logs/calibration_fit/{{engine}}/{{calibration_key}}/iter{{iteration}}.log",
     run:
@@ -148,6 +157,7 @@ rule calibration_result:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
         sections=lambda wildcards: PLAN.model_sections(wildcards.engine),
+    priority: 1
     log:
         f"{OUT}/logs/calibration_result/{{engine}}/{{calibration_key}}.log",
     run:
