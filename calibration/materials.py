@@ -50,7 +50,6 @@ def specimen(seed: int, particles: dict, count: int) -> dict:
     return {"seed": seed, "class_radii": radii, "class_counts": contact.class_counts(radii, count)}
 
 
-
 def read_micro(path) -> dict:
     """The micro-parameters of an iteration's micro.json or of a calibration's material.json."""
     record = read_json(path)

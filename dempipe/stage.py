@@ -8,7 +8,6 @@ are stated once, in the context builder.
 from __future__ import annotations
 
 from pathlib import Path
-
 from typing import Callable
 
 from dempipe.atomic import read_json, write_json

@@ -41,6 +41,18 @@ def _measure(files: dict, setup: dict) -> dict:
                         slice_height=setup["particles"]["radius_min_m"])
 
 
+def _settle_step(files: dict, logs: dict, prepare, inputs: dict, *, setup: dict, seed: int,
+                 time_limit_s: float, ranks: int, launcher: str) -> dict:
+    """A bed step in one job: ``prepare()`` renders its deck, LIGGGHTS settles the bed, the
+    packing is measured; what the fill and the correction share."""
+    record = prepare_and_run(
+        logs["prepare"], prepare, "liggghts", files["deck"],
+        outputs={"particles_file": files["particles"], "restart_file": files["restart"]},
+        inputs=inputs, log_path=logs["engine"], provenance_path=files["provenance"], seed=seed,
+        time_limit_s=time_limit_s, ranks=ranks, launcher=launcher)
+    return {"record": record, "packing": _measure(files, setup)}
+
+
 def fill_bed(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,
              ranks: int = 1, launcher: str = "mpirun") -> dict:
     """Fill, settle and compact a bed in one job: the deck and the plate rendered (kept),
@@ -48,14 +60,10 @@ def fill_bed(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: f
     ``particles``, ``restart``, ``provenance``, ``packing``, ``profile`` out. ``logs``:
     ``prepare``, ``engine``. ``setup``: ``particles``, ``contact``, ``soil``, ``bin_cfg``,
     ``fill`` (``dempipe.plan.Plan.bed_setup``)."""
-    record = prepare_and_run(
-        logs["prepare"], lambda: render_fill(files["material"], files["deck"], seed=seed, **setup),
-        "liggghts", files["deck"],
-        outputs={"particles_file": files["particles"], "restart_file": files["restart"]},
-        inputs={"plate_file": files["plate"]}, log_path=logs["engine"],
-        provenance_path=files["provenance"], seed=seed, time_limit_s=time_limit_s, ranks=ranks,
-        launcher=launcher)
-    return {"record": record, "packing": _measure(files, setup)}
+    return _settle_step(
+        files, logs, lambda: render_fill(files["material"], files["deck"], seed=seed, **setup),
+        {"plate_file": files["plate"]}, setup=setup, seed=seed, time_limit_s=time_limit_s,
+        ranks=ranks, launcher=launcher)
 
 
 def correct_bed(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,
@@ -69,13 +77,8 @@ def correct_bed(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s
                        bin_cfg=setup["bin_cfg"], fill=setup["fill"],
                        target_bulk_density=setup["soil"]["bulk_density_kg_m3"])
 
-    record = prepare_and_run(
-        logs["prepare"], prepare, "liggghts", files["deck"],
-        outputs={"particles_file": files["particles"], "restart_file": files["restart"]},
-        inputs={"restart_in": files["fill_restart"]}, log_path=logs["engine"],
-        provenance_path=files["provenance"], seed=seed, time_limit_s=time_limit_s, ranks=ranks,
-        launcher=launcher)
-    return {"record": record, "packing": _measure(files, setup)}
+    return _settle_step(files, logs, prepare, {"restart_in": files["fill_restart"]}, setup=setup,
+                        seed=seed, time_limit_s=time_limit_s, ranks=ranks, launcher=launcher)
 
 
 # the leaves of a bed step's folder (the workflow's rules name the same)

@@ -31,7 +31,6 @@ def render_pass(material_path, placed_stl, out, *, particles: dict, contact: dic
         output_interval_s=passes["output_interval_s"], vtk_interval_s=passes["vtk_interval_s"]), out)
 
 
-
 def run_pass(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,
              ranks: int = 1, launcher: str = "mpirun") -> dict:
     """One pass in one job: the tool placed and the deck rendered (both kept beside the run,
