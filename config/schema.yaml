@@ -501,6 +501,14 @@ properties:
           rake_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
           speed_m_s: {type: number, minimum: 0.01, maximum: 20}
           depth_m: {type: number, minimum: 0.01, maximum: 5}
+          replicates:
+            description: >-
+              Settled beds for the validation condition's passes alone (seed, seed + 1,
+              ...; default study.replicates): its interval comes from the spread of its
+              beds' drafts, so more beds narrow it without running the grid on them.
+            type: integer
+            minimum: 1
+            maximum: 20
 
   passes:
     description: How each tool pass (LIGGGHTS) is recorded.

@@ -18,8 +18,8 @@ from pathlib import Path
 from dempipe.config import study_values
 from dempipe.contact import mean_radius
 from dempipe.naming import run_name
-from dempipe.sweep import (bed_config, bed_name, condition_config, reference, study_conditions,
-                           tool_name)
+from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
+                           study_conditions, tool_name)
 
 ENGINES = ("yade", "liggghts")
 # virtual test -> (engine, config section, its stresses' key, the stress's run-name key)
@@ -344,23 +344,50 @@ class Plan:
         return 2 * mean_radius(particles["radius_min_m"], particles["radius_max_m"],
                                particles["size_classes"])
 
+    def _seeds(self, count: int) -> dict[str, int]:
+        first = self.cfg["seed"]
+        return {run_name(seed=s): s for s in range(first, first + count)}
+
     @functools.cached_property
     def replicates(self) -> dict[str, int]:
-        """Packing seeds by name; the figures and the summary use the first."""
-        first = self.cfg["seed"]
-        return {run_name(seed=s): s for s in range(first, first + self.study["replicates"])}
+        """The grid's packing seeds by name (study.replicates); the figures and the summary
+        use the first."""
+        return self._seeds(self.study["replicates"])
 
     @property
     def first_replicate(self) -> str:
         return next(iter(self.replicates))
 
+    def condition_replicates(self, condition: str) -> dict[str, int]:
+        """The beds a condition's passes run on: the validation condition (at every swept
+        value) has its own count when study.validation.replicates is given, so its interval
+        can narrow without running the whole grid on more beds."""
+        validation = self.study.get("validation", {})
+        at_validation = all(self.conditions[condition][key] == validation.get(key) for key in GRID)
+        if at_validation and "replicates" in validation:
+            return self._seeds(validation["replicates"])
+        return self.replicates
+
+    @functools.cached_property
+    def passes(self) -> list[tuple[str, str]]:
+        """Every pass as (condition, replicate)."""
+        return [(name, replicate) for name in self.conditions
+                for replicate in self.condition_replicates(name)]
+
+    @functools.cached_property
+    def seeds(self) -> dict[str, int]:
+        """The packing seed of every replicate name any pass uses."""
+        return {replicate: seed for name in self.conditions
+                for replicate, seed in self.condition_replicates(name).items()}
+
     @functools.cached_property
     def beds(self) -> dict[str, dict]:
         """One settled bed per packing seed and swept soil or particles value, with the config
         it is settled with: [bulk_density_kg_m3~R/]seed~S."""
+        runs = [(self.reference, seed) for seed in self.replicates.values()]
+        runs += [(self.conditions[name], self.seeds[replicate]) for name, replicate in self.passes]
         return {bed_name(self.study, c, seed): {"seed": seed, "config": bed_config(self.cfg, c)}
-                for c in (self.reference, *self.conditions.values())
-                for seed in self.replicates.values()}
+                for c, seed in runs}
 
     def bed_dir(self, bed: str, step: str = "corrected") -> str:
         return f"{self.out}/soil_bin/{bed}/{step}"
@@ -368,7 +395,7 @@ class Plan:
     def pass_bed(self, condition: str, replicate: str) -> str:
         """The folder of the settled bed a pass starts from."""
         return self.bed_dir(bed_name(self.study, self.conditions[condition],
-                                     self.replicates[replicate]))
+                                     self.seeds[replicate]))
 
     @functools.cached_property
     def bed_packings(self) -> list[str]:
@@ -383,7 +410,7 @@ class Plan:
     def validation(self) -> str:
         """Fig. 11: the validation pass, or the first grid condition without one."""
         chosen = self.study.get("validation", study_conditions(self.study)[0])
-        return run_name(**{**chosen, **self.reference})
+        return run_name(**{**{key: chosen[key] for key in GRID}, **self.reference})
 
     @property
     def speed_depth_m(self) -> float:
@@ -446,9 +473,8 @@ class Plan:
                     records[f"{engine} {test} {folder.name} {name}"] = str(folder / name / "provenance.json")
         for name in self.normal_stresses:
             records[f"yade shear box {name}"] = f"{self.out}/shear_box/{name}/provenance.json"
-        for name in self.conditions:
-            for replicate in self.replicates:
-                records[f"pass {name} {replicate}"] = f"{self.pass_dir(name, replicate)}/provenance.json"
+        for name, replicate in self.passes:
+            records[f"pass {name} {replicate}"] = f"{self.pass_dir(name, replicate)}/provenance.json"
         return records
 
     def analysis_files(self) -> dict[str, str]:
@@ -493,5 +519,5 @@ class Plan:
             "condition": _alternatives(self.conditions),
             "bed": "fill|corrected",
             "soil": _alternatives(self.beds),
-            "replicate": "|".join(self.replicates),
+            "replicate": "|".join(self.seeds),
         }

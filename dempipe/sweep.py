@@ -44,8 +44,10 @@ def study_conditions(study: dict) -> list[dict]:
     each at every combination of the swept values (columns named by ``label``)."""
     base = [dict(zip(GRID, values)) for values in
             itertools.product(study["rake_deg"], study["speed_m_s"], study["depth_m"])]
-    if "validation" in study and study["validation"] not in base:
-        base.append({key: study["validation"][key] for key in GRID})
+    if "validation" in study:
+        validation = {key: study["validation"][key] for key in GRID}
+        if validation not in base:
+            base.append(validation)
     sweep = study.get("sweep", {})
     labels = [label(path) for path in sweep]
     return [{**condition, **dict(zip(labels, values))}

@@ -43,6 +43,24 @@ def test_every_pass_has_its_mesh_and_its_bed(quick_raw):
     assert plan.tool_mesh in plan.meshes
 
 
+def test_the_validation_pass_runs_on_its_own_count_of_beds(quick_raw):
+    quick_raw["study"].update(replicates=2, validation={"rake_deg": 15, "speed_m_s": 3.6,
+                                                        "depth_m": 0.12, "replicates": 4})
+    plan = plan_of(quick_raw)
+    assert plan.validation == "rake_deg~15/speed_m_s~3.6/depth_m~0.12"
+    runs = {}
+    for condition, replicate in plan.passes:
+        runs.setdefault(condition, []).append(replicate)
+    assert runs.pop(plan.validation) == ["seed~1", "seed~2", "seed~3", "seed~4"]
+    # the grid stays on its two beds; the validation's extra two are settled for it alone
+    assert all(replicates == ["seed~1", "seed~2"] for replicates in runs.values())
+    assert sorted(plan.beds) == ["seed~1", "seed~2", "seed~3", "seed~4"]
+    assert plan.pass_bed(plan.validation, "seed~4") == plan.bed_dir("seed~4")
+    provenance = [k for k in plan.provenance_records({"yade": [], "liggghts": []})
+                  if k.startswith("pass ")]
+    assert len(provenance) == 4 + 2 * len(runs)
+
+
 def test_the_setups_of_a_pass_and_its_bed_carry_the_swept_sphere_size(quick_raw):
     quick_raw["study"]["sweep"] = {"particles.radius_scale": [1.0, 0.5]}
     plan = plan_of(quick_raw)
@@ -143,7 +161,7 @@ def test_summary_inputs_name_every_run_and_figure_once(quick):
     inputs = plan.summary_inputs(fits)
     provenance = prefixed(inputs, PROVENANCE)
     passes = [k for k in provenance if k.startswith("pass ")]
-    assert len(passes) == len(plan.conditions) * len(plan.replicates)
+    assert len(passes) == len(plan.passes) == len(plan.conditions) * len(plan.replicates)
     triaxial = [k for k in provenance if k.startswith("yade triaxial ")]
     assert len(triaxial) == 2 * len(plan.specimens["yade"])
     assert prefixed(inputs, FIGURE) == plan.figures == prefixed(plan.report_inputs(), FIGURE)
@@ -154,7 +172,7 @@ def test_summary_inputs_name_every_run_and_figure_once(quick):
 def test_wildcard_constraints_match_the_planned_names_only(quick):
     plan = Plan.from_config(quick, out="results/quick")
     constraints = plan.wildcard_constraints()
-    for wildcard, names in (("condition", plan.conditions), ("replicate", plan.replicates),
+    for wildcard, names in (("condition", plan.conditions), ("replicate", plan.seeds),
                             ("tool", plan.tools), ("soil", plan.beds)):
         for name in names:
             assert re.fullmatch(constraints[wildcard], name), (wildcard, name)

@@ -23,7 +23,7 @@ rule run_pass:
         provenance=f"{OUT}/passes/{{condition}}/{{replicate}}/provenance.json",
     params:
         setup=lambda wildcards: PLAN.pass_setup(wildcards.condition),
-        seed=lambda wildcards: PLAN.replicates[wildcards.replicate],
+        seed=lambda wildcards: PLAN.seeds[wildcards.replicate],
     log:
         prepare=f"{OUT}/logs/run_pass/{{condition}}/{{replicate}}.prepare.log",
         engine=f"{OUT}/logs/run_pass/{{condition}}/{{replicate}}.log",
@@ -47,7 +47,7 @@ rule pass_draft:
     output:
         summary=f"{OUT}/passes/{{condition}}/{{replicate}}/draft.json",
     params:
-        condition=lambda wildcards: {**PLAN.conditions[wildcards.condition], "seed": PLAN.replicates[wildcards.replicate]},
+        condition=lambda wildcards: {**PLAN.conditions[wildcards.condition], "seed": PLAN.seeds[wildcards.replicate]},
         bin_length=CFG["bin"]["length_m"],
         diameter=lambda wildcards: PLAN.mean_diameter_m(wildcards.condition),
     log:
@@ -68,7 +68,7 @@ rule pass_draft:
 
 rule draft_table:
     input:
-        [f"{OUT}/passes/{name}/{replicate}/draft.json" for name in PLAN.conditions for replicate in PLAN.replicates],
+        [f"{OUT}/passes/{name}/{replicate}/draft.json" for name, replicate in PLAN.passes],
     output:
         table=f"{OUT}/passes/draft.csv",
         passes=f"{OUT}/passes/passes.csv",
