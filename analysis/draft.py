@@ -2,14 +2,13 @@
 
 Draft is the horizontal force against the travel direction: the tool moves along +x, so
 draft = -Fx. The steady-state window leaves out the entry transient (until the whole tool is
-in the soil and the failure wedge ahead of it has formed) and the exit transient (the soil
-heaps against the bin's far wall):
+in the soil and the failure zone ahead of it has formed) and the exit transient (the failure
+zone reaches the bin's far wall):
 
-    front position x_f in [x_enter + tool_length + 2 * depth,  bin_length - 2 * depth],
+    front position x_f in [x_enter + tool_length + r,  bin_length - r],
 
-where x_enter = 0 is the bin's near wall and 2 * depth bounds the failure zone ahead of a
-blade at that depth (the passive Rankine wedge of a vertical wall reaches
-d tan(45 + phi/2) = 1.8 d at phi = 32 deg), so that neither transient enters the mean.
+where x_enter = 0 is the bin's near wall and r is the pass's rupture distance, measured on
+its mid-pass snapshot (analysis.rupture), so that neither transient enters the mean.
 The uncertainty of the mean counts the series' own correlation (the force at 1 kHz is
 strongly autocorrelated: lag-1 coefficients of 0.76-0.96 were measured): the lag-1
 autocorrelation r1, corrected for its small-sample bias (+ (1 + 3 r1) / n), gives the
@@ -38,6 +37,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from analysis.rupture import pass_rupture_distance
 from dempipe.atomic import read_json, read_print_table, write_csv, write_json
 from dempipe.stats import t_975
 from dempipe.sweep import GRID
@@ -60,15 +60,16 @@ def read_force_series(path) -> pd.DataFrame:
     return series
 
 
-def steady_window(series: pd.DataFrame, *, tool_length: float, depth: float,
+def steady_window(series: pd.DataFrame, *, tool_length: float, rupture_distance: float,
                   bin_length: float) -> pd.Series:
     """Boolean mask of the rows in the steady-state window (see the module docstring)."""
-    start = tool_length + 2.0 * depth
-    end = bin_length - 2.0 * depth
+    start = tool_length + rupture_distance
+    end = bin_length - rupture_distance
     if end <= start:
         raise DraftError(f"the bin ({bin_length:g} m) is too short for a steady window: the "
-                         f"tool ({tool_length:g} m) and its entry and exit zones at "
-                         f"{depth:g} m depth need more than {start + 2 * depth:g} m")
+                         f"tool ({tool_length:g} m) and its entry and exit zones (its rupture "
+                         f"distance, {rupture_distance:g} m, each) need more than "
+                         f"{start + rupture_distance:g} m")
     return (series.tool_front_x_m >= start) & (series.tool_front_x_m <= end)
 
 
@@ -109,10 +110,10 @@ def batch_means_ci95(values: np.ndarray) -> tuple[float, float]:
     return mean, half
 
 
-def summarise_draft(series: pd.DataFrame, *, tool_length: float, depth: float,
+def summarise_draft(series: pd.DataFrame, *, tool_length: float, rupture_distance: float,
                     bin_length: float) -> dict:
-    window = series[steady_window(series, tool_length=tool_length, depth=depth,
-                                  bin_length=bin_length)]
+    window = series[steady_window(series, tool_length=tool_length,
+                                  rupture_distance=rupture_distance, bin_length=bin_length)]
     mean, ci, independent = _correlated_interval(window.draft_n)
     return {
         "draft_mean_n": mean,
@@ -120,6 +121,7 @@ def summarise_draft(series: pd.DataFrame, *, tool_length: float, depth: float,
         "draft_ci95_n": ci,
         "vertical_mean_n": float(window.fz_n.mean()),
         "side_mean_n": float(window.fy_n.mean()),
+        "rupture_distance_m": rupture_distance,
         "window_start_m": float(window.tool_front_x_m.min()),
         "window_end_m": float(window.tool_front_x_m.max()),
         "samples": int(len(window)),
@@ -145,6 +147,7 @@ def pool_replicates(passes: pd.DataFrame, swept=()) -> pd.DataFrame:
             "draft_ci95_n": ci,
             "vertical_mean_n": float(group.vertical_mean_n.mean()),
             "side_mean_n": float(group.side_mean_n.mean()),
+            "rupture_distance_m": float(group.rupture_distance_m.mean()),
             "samples": int(group.samples.sum()),
             "replicates": n,
             "tool_width_m": float(group.tool_width_m.iloc[0]),
@@ -164,14 +167,17 @@ def tabulate_drafts(summary_paths, table_path, passes_path, swept=()) -> pd.Data
     return table
 
 
-def write_pass_draft(force_path, placed_stl, out_json, *, condition: dict, bin_length: float,
-                     sphere_diameter: float) -> dict:
+def write_pass_draft(force_path, placed_stl, snapshot_path, context_path, out_json, *,
+                     condition: dict, bin_length: float, sphere_diameter: float) -> dict:
     """One pass's draft summary (``tool.json`` beside it): the condition, the tool's width (in
-    metres and in mean sphere diameters) and the steady draft with its interval."""
+    metres and in mean sphere diameters), its rupture distance and the steady draft with its
+    interval."""
     placement = read_json(metadata_path(placed_stl))
+    rupture = pass_rupture_distance(snapshot_path, context=read_json(context_path),
+                                    placement=placement)
     summary = {**condition, "tool_width_m": placement["width_m"],
                "spheres_per_tool_width": placement["width_m"] / sphere_diameter,
                **summarise_draft(read_force_series(force_path), tool_length=placement["length_m"],
-                                 depth=condition["depth_m"], bin_length=bin_length)}
+                                 rupture_distance=rupture, bin_length=bin_length)}
     write_json(out_json, summary)
     return summary

@@ -8,7 +8,7 @@ import meshio
 
 from analysis.draft import read_force_series
 from dempipe.atomic import pyplot, read_table, write_figure, write_screenshot
-from dempipe.dumps import read_dumps
+from dempipe.dumps import middle_dump
 
 
 MEASURED_SERIES_COLUMNS = ("time_s", "draft_n")
@@ -41,20 +41,13 @@ def plot_draft_series(series_paths: dict[str, str], out, *, title: str, smooth_s
     write_figure(fig, out)
 
 
-def mid_snapshot(path, required):
-    """The snapshot nearest the middle of the pass, and its time step."""
-    snapshots = read_dumps(path, required)
-    last = snapshots[-1][0]
-    return min(snapshots, key=lambda s: abs(s[0] - last / 2))
-
-
 def render_pass_snapshot(snapshot_path, tool_stl, out, *, context: dict, bin_cfg: dict,
                          title: str) -> None:
     """Fig. 9: the bin and the tool mid-pass, particles coloured by their speed."""
     import pyvista as pv  # loads VTK: only the 3D pictures need it
 
     pv.OFF_SCREEN = True
-    step, particles = mid_snapshot(snapshot_path, ("x", "y", "z", "vx", "vy", "vz", "radius"))
+    step, particles = middle_dump(snapshot_path, ("x", "y", "z", "vx", "vy", "vz", "radius"))
     cloud = pv.PolyData(particles[["x", "y", "z"]].to_numpy())
     cloud["radius"] = particles.radius.to_numpy()
     cloud["speed (m/s)"] = np.linalg.norm(particles[["vx", "vy", "vz"]].to_numpy(), axis=1)
@@ -81,7 +74,7 @@ def plot_force_network(contacts_path, tool_stl, out, *, context: dict, centre_y:
     """
     plt = pyplot()
     columns = [f"c_contact_forces[{i}]" for i in range(1, 10)]
-    step, contacts = mid_snapshot(contacts_path, columns)
+    step, contacts = middle_dump(contacts_path, columns)
     p1 = contacts[columns[0:3]].to_numpy()
     p2 = contacts[columns[3:6]].to_numpy()
     force = np.linalg.norm(contacts[columns[6:9]].to_numpy(), axis=1)

@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 from analysis.draft import read_force_series, summarise_draft
+from analysis.rupture import pass_rupture_distance
 from bench.dag_cost import dag_cost
 from calibration.materials import initial_micro, yade_material
 from calibration.triaxial import triaxial_context
@@ -134,7 +135,8 @@ def pass_overhead(config_path: Path, out: Path, repeats: int) -> dict:
 
     def toolkit(i, ranks=1):
         return run_input("liggghts", out / "pass.in",
-                         outputs={"force_file": out / f"force{i}_np{ranks}.txt"},
+                         outputs={"force_file": out / f"force{i}_np{ranks}.txt",
+                                  "snapshot_file": out / f"snapshot{i}_np{ranks}.txt"},
                          inputs={"restart_file": restart, "tool_file": out / "tool.stl"},
                          log_path=out / f"pass{i}_np{ranks}.log",
                          provenance_path=out / f"pass{i}_np{ranks}.provenance.json",
@@ -156,13 +158,16 @@ def pass_overhead(config_path: Path, out: Path, repeats: int) -> dict:
                       "peak_memory_mb": record["peak_memory_mb"]})
         print(f"pass pair {i}: toolkit {record['wall_time_s']:.1f} s, by hand {by_hand:.1f} s",
               file=sys.stderr)
-    tool_length = read_json(metadata_path(out / "tool.stl"))["length_m"]
+    placement = read_json(metadata_path(out / "tool.stl"))
     drafts = {}
     for ranks in (1, 2):
         if ranks == 2:
             toolkit(0, ranks=2)
+        rupture = pass_rupture_distance(out / f"snapshot0_np{ranks}.txt", context=context,
+                                        placement=placement)
         drafts[ranks] = summarise_draft(read_force_series(out / f"force0_np{ranks}.txt"),
-                                        tool_length=tool_length, depth=condition["depth_m"],
+                                        tool_length=placement["length_m"],
+                                        rupture_distance=rupture,
                                         bin_length=config["bin"]["length_m"])
     difference = abs(drafts[2]["draft_mean_n"] - drafts[1]["draft_mean_n"])
     combined_ci = math.hypot(drafts[1]["draft_ci95_n"], drafts[2]["draft_ci95_n"])

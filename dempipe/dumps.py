@@ -49,3 +49,10 @@ def parse_dumps(text: str, required=(), *, source: str = "dump") -> list[tuple[i
 def read_dumps(path: str | Path, required=()) -> list[tuple[int, pd.DataFrame]]:
     with open(path, encoding="utf-8") as fh:
         return parse_dumps(fh.read(), required, source=str(path))
+
+
+def middle_dump(path: str | Path, required=()) -> tuple[int, pd.DataFrame]:
+    """The snapshot of a run's dump nearest the run's middle, and its time step."""
+    snapshots = read_dumps(path, required)
+    last = snapshots[-1][0]
+    return min(snapshots, key=lambda s: abs(s[0] - last / 2))

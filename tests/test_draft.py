@@ -8,6 +8,7 @@ import pytest
 
 from analysis.draft import (DraftError, batch_means_ci95, pool_replicates, read_force_series,
                             steady_window, summarise_draft)
+from analysis.rupture import rupture_distance
 
 
 def synthetic_series(mean_draft=800.0, noise=150.0, seed=0, length=2.0, speed=3.0):
@@ -23,7 +24,7 @@ def synthetic_series(mean_draft=800.0, noise=150.0, seed=0, length=2.0, speed=3.
 
 def test_steady_window_excludes_entry_and_exit():
     series = synthetic_series()
-    window = steady_window(series, tool_length=0.25, depth=0.12, bin_length=2.0)
+    window = steady_window(series, tool_length=0.25, rupture_distance=0.24, bin_length=2.0)
     chosen = series[window]
     assert chosen.tool_front_x_m.min() >= 0.25 + 0.24 - 1e-9
     assert chosen.tool_front_x_m.max() <= 2.0 - 0.24 + 1e-9
@@ -32,7 +33,7 @@ def test_steady_window_excludes_entry_and_exit():
 def test_summary_recovers_the_steady_draft_with_its_interval():
     hits = 0
     for seed in range(40):
-        summary = summarise_draft(synthetic_series(seed=seed), tool_length=0.25, depth=0.12,
+        summary = summarise_draft(synthetic_series(seed=seed), tool_length=0.25, rupture_distance=0.24,
                                   bin_length=2.0)
         hits += abs(summary["draft_mean_n"] - 800.0) <= summary["draft_ci95_n"]
         assert summary["draft_std_n"] == pytest.approx(150.0, rel=0.2)
@@ -40,9 +41,39 @@ def test_summary_recovers_the_steady_draft_with_its_interval():
     assert hits >= 34  # about 95 % of 40
 
 
+def synthetic_particles(disturbed_m, *, front_x=0.5, speed=3.0, seed=0):
+    """Synthetic: a packed block of spheres 5 cm across, the ones less than ``disturbed_m``
+    ahead of the front moving at half the tool's speed, the rest at 3 % of it."""
+    rng = np.random.default_rng(seed)
+    n = 4000
+    x, y, z = rng.uniform(0, 2, n), rng.uniform(0, 1, n), rng.uniform(0, 0.5, n)
+    moving = (x >= front_x) & (x < front_x + disturbed_m)
+    v = np.where(moving, 0.5, 0.03) * speed
+    return pd.DataFrame({"x": x, "y": y, "z": z, "vx": v, "vy": 0.0, "vz": 0.0,
+                         "radius": np.full(n, 0.025)})
+
+
+@pytest.mark.parametrize("disturbed", [0.1, 0.3, 0.6])
+def test_the_rupture_distance_is_where_the_moving_soil_ends(disturbed):
+    particles = synthetic_particles(disturbed)
+    measured = rupture_distance(particles, front_x=0.5, tool_speed=3.0, centre_y=0.5,
+                                half_width=0.15, lowest_z=0.3)
+    # to within one slice (a mean diameter)
+    assert abs(measured - disturbed) <= 0.05 + 1e-9
+
+
+def test_soil_moving_behind_the_front_or_beside_the_tool_is_not_ahead_of_it():
+    particles = synthetic_particles(0.2)
+    beside = (particles.y < 0.33) | (particles.y > 0.67) | (particles.x < 0.5)
+    particles.loc[beside, "vx"] = 1.5
+    measured = rupture_distance(particles, front_x=0.5, tool_speed=3.0, centre_y=0.5,
+                                half_width=0.15, lowest_z=0.3)
+    assert abs(measured - 0.2) <= 0.05 + 1e-9
+
+
 def test_too_short_a_bin_is_an_error():
     with pytest.raises(DraftError, match="too short for a steady window"):
-        steady_window(synthetic_series(length=0.6), tool_length=0.25, depth=0.12, bin_length=0.6)
+        steady_window(synthetic_series(length=0.6), tool_length=0.25, rupture_distance=0.24, bin_length=0.6)
 
 
 def test_too_few_samples_is_an_error():
@@ -110,7 +141,7 @@ def test_replicates_pool_into_one_row_with_a_t_interval_from_their_spread():
     def row(rake, seed, mean, ci):
         return {"rake_deg": rake, "speed_m_s": 3.0, "depth_m": 0.14, "seed": seed,
                 "draft_mean_n": mean, "draft_std_n": 50.0, "draft_ci95_n": ci,
-                "vertical_mean_n": -10.0, "side_mean_n": 1.0, "samples": 200,
+                "vertical_mean_n": -10.0, "side_mean_n": 1.0, "samples": 200, "rupture_distance_m": 0.2,
                 "tool_width_m": 0.3, "spheres_per_tool_width": 4.8}
     passes = pd.DataFrame([row(10, 1, 1000.0, 80.0), row(10, 2, 1100.0, 90.0),
                            row(10, 3, 1300.0, 70.0), row(25, 1, 1500.0, 120.0)])

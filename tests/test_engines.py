@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.draft import read_force_series, summarise_draft
+from analysis.draft import read_force_series, write_pass_draft
 from calibration.materials import initial_micro, yade_material
 from calibration.mohr import fit_envelope
 from calibration.shear_box import (fit_shear, read_shear_curve, render_liggghts_shear_box,
@@ -325,14 +325,20 @@ def passes(tmp_path_factory, quick, corrected_bed):
             quick["bin"], quick["fill"], speed=3.0,
             front_start=placed["front_x_m"], travel=travel, output_interval_s=1e-3,
             vtk_interval_s=0), run / "pass.in")
-        record = run_input("liggghts", run / "pass.in", outputs={"force_file": run / "force.txt"},
+        record = run_input("liggghts", run / "pass.in", outputs={"force_file": run / "force.txt",
+                                                                 "snapshot_file": run / "snapshot.txt"},
                            inputs={"restart_file": soil / "settled.restart",
                                    "tool_file": run / "tool.stl"},
                            log_path=run / "pass.log", provenance_path=run / "prov.json",
                            seed=quick["seed"], time_limit_s=300)
-        series = read_force_series(run / "force.txt")
-        runs[depth] = (series, summarise_draft(series, tool_length=placed["length_m"], depth=depth,
-                                               bin_length=quick["bin"]["length_m"]), record)
+        summary = write_pass_draft(run / "force.txt", run / "tool.stl", run / "snapshot.txt",
+                                   run / "pass.in.context.json", run / "draft.json",
+                                   condition={"depth_m": depth}, bin_length=quick["bin"]["length_m"],
+                                   sphere_diameter=2 * contact.mean_radius(
+                                       quick["particles"]["radius_min_m"],
+                                       quick["particles"]["radius_max_m"],
+                                       quick["particles"]["size_classes"]))
+        runs[depth] = (read_force_series(run / "force.txt"), summary, record)
     return runs
 
 
@@ -344,6 +350,16 @@ def test_pass_draft_is_positive_and_rises_with_depth(passes):
         # a few kN at most for a 0.2 m sweep in a shallow bed of 3 kg spheres
         assert summary["draft_mean_n"] < 20e3
     assert s_high["draft_mean_n"] > s_low["draft_mean_n"]
+
+
+def test_the_soil_fails_ahead_of_the_tool_over_a_few_depths(passes):
+    (shallow, (_, s_low, _)), (deep, (_, s_high, _)) = sorted(passes.items())
+    for depth, summary in ((shallow, s_low), (deep, s_high)):
+        # the disturbed zone reaches past the tool's face, and not across the bin
+        assert 0.5 * depth <= summary["rupture_distance_m"] <= 4 * depth
+        # the steady window keeps clear of it at both ends
+        assert summary["window_start_m"] >= summary["rupture_distance_m"]
+    assert s_high["rupture_distance_m"] >= s_low["rupture_distance_m"]
 
 
 def test_passes_reuse_one_settled_bed_and_record_the_force_at_1khz(passes, corrected_bed):

@@ -49,7 +49,7 @@ def run(tmp_path):
     passes = pd.DataFrame([
         {"rake_deg": rake, "speed_m_s": speed, "depth_m": 0.14, "seed": seed,
          "draft_mean_n": 1000 + 20 * rake + 300 * speed + rng.normal(0, 30), "draft_std_n": 80.0,
-         "draft_ci95_n": 60.0, "vertical_mean_n": -50.0, "side_mean_n": 2.0, "samples": 150,
+         "draft_ci95_n": 60.0, "vertical_mean_n": -50.0, "side_mean_n": 2.0, "samples": 150, "rupture_distance_m": 0.25,
          "tool_width_m": 0.3, "spheres_per_tool_width": 4.8}
         for rake in (10, 25) for speed in (2.0, 3.0) for seed in (1, 2)])
     out = tmp_path / "results" / "quick"

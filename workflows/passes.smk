@@ -44,6 +44,8 @@ rule pass_draft:
     input:
         force=rules.run_pass.output.force,
         tool=rules.run_pass.output.stl,
+        snapshot=rules.run_pass.output.snapshot,
+        context=rules.run_pass.output.context,
     output:
         summary=f"{OUT}/passes/{{condition}}/{{replicate}}/draft.json",
     params:
@@ -59,6 +61,8 @@ rule pass_draft:
             write_pass_draft,
             input.force,
             input.tool,
+            input.snapshot,
+            input.context,
             output.summary,
             condition=params.condition,
             bin_length=params.bin_length,
