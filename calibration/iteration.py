@@ -27,7 +27,7 @@ PEAK_COLUMNS = {
     "shear_box": ("applied_normal_stress_pa", "peak_tau_pa"),
 }
 # what else a peak records: the shear box's fit uses the normal stress acting at the peak
-EXTRA_PEAK_COLUMNS = {"triaxial": (), "shear_box": ("normal_stress_at_peak_pa",)}
+EXTRA_PEAK_COLUMNS = {"triaxial": (), "shear_box": ("normal_stress_at_peak_pa", "peak_at_end")}
 
 
 def fit_strength(strength: pd.DataFrame, test: str):
@@ -94,9 +94,13 @@ def history_table(fits: list[dict], engine: str, sections: dict) -> pd.DataFrame
         micro = {"friction": fit["friction"], "strength_scale": fit["strength_scale"]}
         row = {"iteration": fit["iteration"], **micro, **_parameter_columns(engine, micro, sections)}
         # the mean peak of the specimens at each stress
-        peaks = pd.DataFrame(fit["peaks"]).groupby(load, sort=True)[peak].mean()
+        peaks_table = pd.DataFrame(fit["peaks"])
+        peaks = peaks_table.groupby(load, sort=True)[peak].mean()
         for stress, value in peaks.items():
             row[f"{peak}_at_{load}_{stress:.6g}"] = value
+        if "peak_at_end" in peaks_table.columns:
+            # specimens whose shear stress still rose at the limit displacement (no peak)
+            row["peaks_at_end"] = int(peaks_table.peak_at_end.sum())
         row.update({key: fit.get(key, float("nan")) for key in (
             "points", "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",
             "friction_angle_ci95_deg", "converged")})

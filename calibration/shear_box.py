@@ -222,14 +222,28 @@ def read_shear_curve(path) -> pd.DataFrame:
     return read_print_table(path, LIGGGHTS_COLUMNS, "shear-box curve")
 
 
+# The curve smoothed over this fraction of its samples has its maximum in the last this
+# fraction of the shear displacement: no peak, the stress still rose when the test stopped.
+NO_PEAK_SMOOTHING = 0.1
+NO_PEAK_END = 0.1
+
+
 def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float) -> dict:
-    """Peak shear stress, the normal stress acting then, and where the peak came."""
+    """Peak shear stress, the normal stress acting then, and where the peak came.
+    ``peak_at_end``: the smoothed curve has no peak before the test's limit displacement,
+    so the largest stress is the one at the limit, the failure that ASTM D3080 takes when
+    there is no peak (at 10 % of the box side)."""
     peak = curve.tau_pa.idxmax()
+    smoothed = curve.tau_pa.rolling(max(1, round(NO_PEAK_SMOOTHING * len(curve))), center=True,
+                                    min_periods=1).mean()
+    displacement = curve.shear_displacement_m
     summary = {
         "applied_normal_stress_pa": applied_normal_stress,
         "peak_tau_pa": float(curve.tau_pa[peak]),
         "normal_stress_at_peak_pa": float(curve.normal_stress_pa[peak]),
-        "shear_displacement_at_peak_m": float(curve.shear_displacement_m[peak]),
+        "shear_displacement_at_peak_m": float(displacement[peak]),
+        "peak_at_end": bool(displacement[smoothed.idxmax()]
+                              >= (1.0 - NO_PEAK_END) * float(displacement.max())),
         "max_normal_displacement_m": float(curve.normal_displacement_m.max()),
     }
     if "intact_bonds" in curve:

@@ -141,12 +141,14 @@ def test_quick_dag_end_to_end(quick_run):
     assert re.search(r"\|\s*iteration\s*\|\s*friction\s*\|", (yade_dir / "history.md").read_text())
     material = json.loads((yade_dir / "material.json").read_text())
     assert material["yade"]["normal_cohesion"] > 0 and material["micro"] == cal["micro"]
-    # The LIGGGHTS loop ran the shear box on the bin's soil; the best iteration is reported.
+    # The LIGGGHTS loop, its shear box on the bin's soil, reaches the target too.
     liggghts = json.loads((liggghts_dir / "material.json").read_text())
     assert 1 <= liggghts["iterations"] <= 4 and liggghts["test"] == "shear_box"
-    assert 15 < cal["liggghts_friction_angle_deg"] < 50 and -5e3 < cal["liggghts_cohesion_pa"] < 30e3
-    # both fits pool three specimens at each of the quick case's two stresses, with intervals
-    assert cal["specimens_per_fit"] == {"yade": 6, "liggghts": 6}
+    assert cal["liggghts_converged"] and liggghts["converged"]
+    assert cal["liggghts_cohesion_pa"] == pytest.approx(7065, rel=0.10)
+    assert cal["liggghts_friction_angle_deg"] == pytest.approx(32, abs=1.0)
+    # the fits pool three specimens at each stress (triaxial: 2, shear box: 3), with intervals
+    assert cal["specimens_per_fit"] == {"yade": 6, "liggghts": 9}
     for engine in ("yade", "liggghts"):
         assert 0 < cal[f"{engine}_cohesion_ci95_pa"] < 1e5
         assert 0 < cal[f"{engine}_friction_angle_ci95_deg"] < 45

@@ -1,0 +1,33 @@
+"""Reading a direct-shear curve's strength, on synthetic curves (built here, not engine output)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from calibration.iteration import history_table
+from calibration.shear_box import summarise_shear
+
+
+def synthetic_curve(tau):
+    displacement = np.linspace(0.0, 0.05, tau.size)
+    return pd.DataFrame({"shear_displacement_m": displacement, "tau_pa": tau,
+                         "normal_stress_pa": np.full(tau.size, 4000.0),
+                         "normal_displacement_m": displacement / 10})
+
+
+def test_a_curve_still_rising_at_the_limit_has_no_peak():
+    rising = summarise_shear(synthetic_curve(np.linspace(0, 9000, 101)), 4000.0)
+    assert rising["peak_at_end"] and rising["peak_tau_pa"] == 9000.0
+    peaked = summarise_shear(synthetic_curve(9000 * np.sin(np.linspace(0, 2.5, 101))), 4000.0)
+    assert not peaked["peak_at_end"] and peaked["shear_displacement_at_peak_m"] < 0.04
+
+
+def test_the_history_counts_the_specimens_without_a_peak(quick):
+    peaks = [{"applied_normal_stress_pa": s, "peak_tau_pa": 1000.0 + s,
+              "normal_stress_at_peak_pa": s, "peak_at_end": at_limit}
+             for s, at_limit in ((1000, True), (1000, False), (4000, True))]
+    fit = {"iteration": 0, "friction": 0.1, "strength_scale": 1.0, "peaks": peaks,
+           "points": 3, "cohesion_pa": 1000.0, "friction_angle_deg": 45.0}
+    table = history_table([fit], "liggghts", {key: quick[key] for key in ("contact", "liggghts_soil")})
+    assert table.peaks_at_end.tolist() == [2]
