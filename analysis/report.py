@@ -69,6 +69,13 @@ def _parameters(materials: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+DRAFT_NOTE = ("Each pass's draft is the mean of -Fx while the tool's front lies between the "
+              "tool's length plus its rupture distance from the near wall and its rupture "
+              "distance from the far wall (rupture_distance_m: how far ahead of the tool at "
+              "least half the spheres in its path move faster than 10 % of its speed, "
+              "measured mid-pass). With several beds (replicates) the 95 % interval is "
+              "t(0.975, n - 1) standard errors of the beds' drafts; with one, it comes from "
+              "the force series' effective sample size.")
 AGREEMENT_NOTE = (
     f"Differences from the YADE triaxial test (agreed: within {AGREEMENT_DEG:g} deg and "
     f"{100 * AGREEMENT_FRACTION:g} % of c). The YADE "
@@ -179,7 +186,7 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
                  _table(_parameters({e: read_json(inputs[f"material_{e}"]) for e in ENGINES}))),
         _section("Table 4: soil key", _table(soil_types().reset_index())),
         _section("Soil bin", _table(pd.DataFrame([summary["soil_bin"]]))),
-        _section("Draft grid", _table(pd.read_csv(inputs["drafts"]))),
+        _section("Draft grid", _note(DRAFT_NOTE), _table(pd.read_csv(inputs["drafts"]))),
         _section("Quadratic fit of draft over speed and rake", *fit_parts),
         _effects_section(read_json(inputs["effects"])),
         _section("Analytical models beside the DEM",
