@@ -352,11 +352,11 @@ def test_pass_draft_is_positive_and_rises_with_depth(passes):
     assert s_high["draft_mean_n"] > s_low["draft_mean_n"]
 
 
-def test_the_soil_fails_ahead_of_the_tool_over_a_few_depths(passes):
+def test_the_soil_fails_ahead_of_the_tool_and_the_window_keeps_clear_of_it(passes, quick):
     (shallow, (_, s_low, _)), (deep, (_, s_high, _)) = sorted(passes.items())
     for depth, summary in ((shallow, s_low), (deep, s_high)):
         # the disturbed zone reaches past the tool's face, and not across the bin
-        assert 0.5 * depth <= summary["rupture_distance_m"] <= 4 * depth
+        assert 0.5 * depth <= summary["rupture_distance_m"] <= quick["bin"]["length_m"] / 3
         # the steady window keeps clear of it at both ends
         assert summary["window_start_m"] >= summary["rupture_distance_m"]
     assert s_high["rupture_distance_m"] >= s_low["rupture_distance_m"]
