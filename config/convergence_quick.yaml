@@ -30,7 +30,7 @@ soil:
   bulk_density_kg_m3: 1850
 
 bin:                              # long enough for a steady stretch of a pass
-  length_m: 1.6                   # the calibrated soil moves 0.31-0.37 m ahead of the tool at 8-14 cm
+  length_m: 1.6                   # the calibrated soil fails up to 0.42 m ahead of the tool (measured)
   width_m: 0.45
   height_m: 0.4
   soil_depth_m: 0.32
