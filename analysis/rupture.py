@@ -30,8 +30,9 @@ def rupture_distance(particles: pd.DataFrame, *, front_x: float, tool_speed: flo
     near = ((np.abs(particles.y.to_numpy() - centre_y) <= half_width)
             & (particles.z.to_numpy() >= lowest_z))
     ahead = particles.x.to_numpy() - front_x
-    slices = np.floor(ahead[near & (ahead >= 0)] / slice_length).astype(int)
-    moving = speed[near & (ahead >= 0)] > DISTURBED_SPEED_FRACTION * tool_speed
+    in_path = near & (ahead >= 0)
+    slices = np.floor(ahead[in_path] / slice_length).astype(int)
+    moving = speed[in_path] > DISTURBED_SPEED_FRACTION * tool_speed
     disturbed = 0
     while True:
         members = slices == disturbed
