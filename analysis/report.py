@@ -17,6 +17,7 @@ import pandas as pd
 from markupsafe import Markup
 
 from analysis.effects import significance_words
+from analysis.rupture import DISTURBED_SPEED_FRACTION
 from analysis.study import analytic_gaps
 from analysis.summary import AGREEMENT_DEG, AGREEMENT_FRACTION
 from calibration.targets import moisture_table, soil_types
@@ -72,7 +73,8 @@ def _parameters(materials: dict) -> pd.DataFrame:
 DRAFT_NOTE = ("Each pass's draft is the mean of -Fx while the tool's front lies between the "
               "tool's length plus its rupture distance from the near wall and its rupture "
               "distance from the far wall (rupture_distance_m: how far ahead of the tool at "
-              "least half the spheres in its path move faster than 10 % of its speed, "
+              "least half the spheres in its path move faster than "
+              f"{100 * DISTURBED_SPEED_FRACTION:g} % of its speed, "
               "measured mid-pass). With several beds (replicates) the 95 % interval is "
               "t(0.975, n - 1) standard errors of the beds' drafts; with one, it comes from "
               "the force series' effective sample size.")
