@@ -18,6 +18,7 @@ def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
     return {
         **material,
         **specimen(seed, particles, triaxial["specimen_particles"]),
+        "boundary": triaxial["boundary"],
         "sigma3": confining_pressure_pa,
         "strain_rate": triaxial["strain_rate_1_s"],
         "max_strain": triaxial["max_axial_strain"],

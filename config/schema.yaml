@@ -164,10 +164,18 @@ properties:
         exclusiveMinimum: 0
         maximum: 0.1
         default: 1.0e-3
+      boundary:
+        description: >-
+          How the specimen is held: six servo-controlled frictionless walls, or a periodic
+          cell (PeriTriaxController), which has no wall layer and so no boundary effects; in
+          it the same spheres pack denser and scatter less from seed to seed (docs/physics.md).
+        enum: [walls, periodic]
+        default: walls
       consolidation_friction:
         description: >-
-          Inter-particle friction while the specimen is consolidated; lower gives a denser
-          packing. The test itself runs with the calibrated friction.
+          Inter-particle friction while the specimen is consolidated (the YADE shear box's
+          too); lower gives a denser packing. The test itself runs with the calibrated
+          friction.
         type: number
         minimum: 0
         maximum: 2

@@ -113,21 +113,26 @@ def bonded_material(quick):
                          {"friction": 0.2, "strength_scale": 40.0})
 
 
-@pytest.fixture(scope="module")
-def triaxial_runs(tmp_path_factory, quick, bonded_material):
-    config = small(quick, triaxial={"max_axial_strain": 0.06})
+def run_triaxial_script(config: dict, material: dict, pressure: float, folder) -> dict:
+    """One triaxial test rendered into ``folder`` and run; its provenance record."""
+    render_input("yade/triaxial.py.j2", triaxial_context(
+        config["seed"], config["particles"], material, config["triaxial"], pressure),
+        folder / "triaxial.py")
+    return run_input("yade", folder / "triaxial.py",
+                     outputs={"curve_file": folder / "curve.csv",
+                              "spheres_file": folder / "spheres.csv",
+                              "bonds_file": folder / "bonds.csv"},
+                     log_path=folder / "run.log", provenance_path=folder / "prov.json",
+                     seed=config["seed"], time_limit_s=300)
+
+
+@pytest.fixture(scope="module", params=["walls", "periodic"])
+def triaxial_runs(request, tmp_path_factory, quick, bonded_material):
+    config = small(quick, triaxial={"max_axial_strain": 0.06, "boundary": request.param})
     runs = {}
     for pressure in config["triaxial"]["confining_pressures_pa"]:
-        folder = tmp_path_factory.mktemp(f"triaxial{pressure:g}")
-        render_input("yade/triaxial.py.j2", triaxial_context(
-            config["seed"], config["particles"], bonded_material, config["triaxial"], pressure),
-            folder / "triaxial.py")
-        record = run_input("yade", folder / "triaxial.py",
-                           outputs={"curve_file": folder / "curve.csv",
-                                    "spheres_file": folder / "spheres.csv",
-                                    "bonds_file": folder / "bonds.csv"},
-                           log_path=folder / "run.log", provenance_path=folder / "prov.json",
-                           seed=config["seed"], time_limit_s=300)
+        folder = tmp_path_factory.mktemp(f"triaxial_{request.param}{pressure:g}")
+        record = run_triaxial_script(config, bonded_material, pressure, folder)
         runs[pressure] = (read_curve(folder / "curve.csv"), record, folder)
     return runs
 
@@ -151,6 +156,19 @@ def test_bonds_form_after_consolidation_and_break_under_loading(triaxial_runs):
         assert curve.intact_bonds.iloc[-1] < 0.8 * made
         bonds = pd.read_csv(folder / "bonds.csv")
         assert len(bonds) == made and bonds.intact.sum() == record["reported"]["bonds_final"]
+
+
+def test_periodic_cell_packs_denser_than_walls(tmp_path, quick, bonded_material):
+    # The same spheres consolidated at the same stress: walls leave a looser layer along each
+    # face, a periodic cell has none (measured with 150 spheres: porosity 0.44 against 0.35).
+    porosity = {}
+    for boundary in ("walls", "periodic"):
+        config = small(quick, triaxial={"max_axial_strain": 0.002, "boundary": boundary})
+        record = run_triaxial_script(config, bonded_material,
+                                     config["triaxial"]["confining_pressures_pa"][0],
+                                     tmp_path / boundary)
+        porosity[boundary] = record["reported"]["porosity_consolidated"]
+    assert 0.30 < porosity["periodic"] < porosity["walls"] - 0.03 < 0.5
 
 
 def test_strength_rises_with_confinement_and_gives_finite_friction_angle(triaxial_runs):

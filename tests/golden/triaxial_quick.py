@@ -1,6 +1,7 @@
-# Triaxial compression of a bonded sphere packing in YADE: isotropic consolidation at sigma3 by
-# six walls, cohesive bonds made once at every contact, then strain-controlled axial loading
-# along y at constant sigma3. Rendered by calibration.triaxial.triaxial_context.
+# Triaxial compression of a bonded sphere packing in YADE: isotropic consolidation at sigma3
+# (by six walls or in a periodic cell: triaxial_walls.py.j2, triaxial_periodic.py.j2), cohesive
+# bonds made once at every contact, then strain-controlled axial loading along y at constant
+# sigma3. Rendered by calibration.triaxial.triaxial_context.
 # Runs as `yade -n -x` under Debian's Python: imports only yade and the standard library.
 import csv
 import math
@@ -53,14 +54,49 @@ def loose_cloud(size, radii, counts, seed):
 # A loose cloud, a quarter solid, in a cube sized for the requested spheres.
 solid = sum(n * 4.0 / 3.0 * math.pi * r**3 for r, n in zip(CLASS_RADII, CLASS_COUNTS))
 side = (solid / 0.25) ** (1.0 / 3.0)
+# Boundary of the triaxial specimen: six frictionless walls, servo-controlled by
+# TriaxialStressController. Defines triax, CONSOLIDATED_UNBALANCED, stresses(), dimensions(),
+# porosity(), start_loading() and position() for triaxial.py.j2.
 O.bodies.append(aabbWalls([Vector3(0, 0, 0), Vector3(side, side, side)], thickness=0,
                           material="walls"))
+triax = TriaxialStressController(thickness=0, stressMask=7, internalCompaction=False,
+                                 goal1=-SIGMA3, goal2=-SIGMA3, goal3=-SIGMA3, max_vel=1.0)
+CONSOLIDATED_UNBALANCED = 0.01
+
+
+def stresses():
+    """(sigma1, sigma3), compression positive: sigma1 on the y walls, sigma3 the mean of x, z.
+
+    triax.stress(i) is the stress on wall i, compression negative on both walls of a pair.
+    """
+    sx = -0.5 * (triax.stress(triax.wall_left_id)[0] + triax.stress(triax.wall_right_id)[0])
+    sy = -0.5 * (triax.stress(triax.wall_bottom_id)[1] + triax.stress(triax.wall_top_id)[1])
+    sz = -0.5 * (triax.stress(triax.wall_back_id)[2] + triax.stress(triax.wall_front_id)[2])
+    return sy, 0.5 * (sx + sz)
+
+
+def dimensions():
+    return triax.width, triax.height, triax.depth
+
+
+def porosity():
+    return triax.porosity
+
+
+def start_loading():
+    """Strain rate along y, sigma3 held on x and z."""
+    triax.stressMask = 5
+    triax.goal2 = -STRAIN_RATE
+    triax.goal1 = triax.goal3 = -SIGMA3
+
+
+def position(body):
+    return body.state.pos
+
 for centre, radius in loose_cloud((side, side, side), CLASS_RADII, CLASS_COUNTS, SEED):
     O.bodies.append(sphere(centre, radius, material="soil"))
 spheres = [b for b in O.bodies if isinstance(b.shape, Sphere)]
 
-triax = TriaxialStressController(thickness=0, stressMask=7, internalCompaction=False,
-                                 goal1=-SIGMA3, goal2=-SIGMA3, goal3=-SIGMA3, max_vel=1.0)
 O.engines = [
     ForceResetter(),
     InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()]),
@@ -78,33 +114,22 @@ O.engines = [
 O.dt = 0.5 * PWaveTimeStep()
 
 
-def stresses():
-    """(sigma1, sigma3), compression positive: sigma1 on the y walls, sigma3 the mean of x, z.
-
-    triax.stress(i) is the stress on wall i, compression negative on both walls of a pair.
-    """
-    sx = -0.5 * (triax.stress(triax.wall_left_id)[0] + triax.stress(triax.wall_right_id)[0])
-    sy = -0.5 * (triax.stress(triax.wall_bottom_id)[1] + triax.stress(triax.wall_top_id)[1])
-    sz = -0.5 * (triax.stress(triax.wall_back_id)[2] + triax.stress(triax.wall_front_id)[2])
-    return sy, 0.5 * (sx + sz)
-
-
 def bonded_pairs():
     return [(i.id1, i.id2) for i in O.interactions
             if i.isReal and isinstance(i.phys, CohFrictPhys) and i.phys.cohesionBroken is False]
 
 
-# Consolidation: walls servo to sigma3 until the sample is in equilibrium at that stress.
+# Consolidation: the boundary servos to sigma3 until the sample is in equilibrium at it.
 while True:
     O.run(500, True)
     s1, s3 = stresses()
-    if (unbalancedForce() < 0.01 and abs(s1 - SIGMA3) < 0.01 * SIGMA3
+    if (unbalancedForce() < CONSOLIDATED_UNBALANCED and abs(s1 - SIGMA3) < 0.01 * SIGMA3
             and abs(s3 - SIGMA3) < 0.01 * SIGMA3):
         break
     if O.iter > 400000:
         raise RuntimeError("consolidation did not reach sigma3 in %d steps" % O.iter)
 print("DEMPIPE consolidation_steps %d" % O.iter)
-print("DEMPIPE porosity_consolidated %.6g" % triax.porosity)
+print("DEMPIPE porosity_consolidated %.6g" % porosity())
 
 # The packing is made with consolidation_friction (a lower value makes it denser); the test
 # itself runs with the calibrated friction, on existing contacts and new ones alike.
@@ -116,13 +141,11 @@ O.step()
 initial_bonds = bonded_pairs()
 print("DEMPIPE bonds_initial %d" % len(initial_bonds))
 
-# Axial loading along y. Strains are computed here from the wall positions, counted from the
-# consolidated, bonded sample.
-triax.stressMask = 5
-triax.goal2 = -STRAIN_RATE
-triax.goal1 = triax.goal3 = -SIGMA3
-height0 = triax.height
-volume0 = triax.height * triax.width * triax.depth
+# Axial loading along y. Strains are computed here from the specimen's dimensions, counted
+# from the consolidated, bonded sample.
+start_loading()
+width0, height0, depth0 = dimensions()
+volume0 = width0 * height0 * depth0
 mean_diameter = 2 * sum(b.shape.radius for b in spheres) / len(spheres)
 print("DEMPIPE inertial_number %.6g" % (STRAIN_RATE * mean_diameter * math.sqrt(DENSITY / SIGMA3)))
 
@@ -131,9 +154,10 @@ rows = []
 
 def record():
     s1, s3 = stresses()
-    strain = 1 - triax.height / height0
-    volumetric = 1 - triax.height * triax.width * triax.depth / volume0
-    rows.append((strain, s1, s3, s1 - s3, volumetric, triax.porosity, len(bonded_pairs()),
+    width, height, depth = dimensions()
+    strain = 1 - height / height0
+    volumetric = 1 - width * height * depth / volume0
+    rows.append((strain, s1, s3, s1 - s3, volumetric, porosity(), len(bonded_pairs()),
                  unbalancedForce()))
     print("DEMPIPE progress %.4f %d" % (min(1.0, strain / MAX_STRAIN), O.iter))
     if strain >= MAX_STRAIN:
@@ -156,7 +180,7 @@ intact = set(bonded_pairs())
 with open("spheres.csv", "w", newline="") as fh:
     writer = csv.writer(fh)
     writer.writerow(["id", "x_m", "y_m", "z_m", "radius_m"])
-    writer.writerows([b.id] + ["%.6g" % v for v in (*b.state.pos, b.shape.radius)] for b in spheres)
+    writer.writerows([b.id] + ["%.6g" % v for v in (*position(b), b.shape.radius)] for b in spheres)
 with open("bonds.csv", "w", newline="") as fh:
     writer = csv.writer(fh)
     writer.writerow(["id1", "id2", "intact"])
