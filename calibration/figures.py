@@ -102,18 +102,23 @@ def render_specimen(spheres_path, bonds_path, out) -> None:
     plotter = pv.Plotter(off_screen=True, window_size=(900, 800))
     plotter.add_mesh(balls, color="tan", opacity=0.25)
     known = bonds[bonds.id1.isin(centres.index) & bonds.id2.isin(centres.index)]
+    # In a periodic cell a bond made across the boundary joins spheres a cell apart: drawn,
+    # it would cross the whole specimen, so only bonds shorter than a sphere pair are shown.
+    radius = spheres.set_index("id").radius_m
+    length = np.linalg.norm(centres.loc[known.id1].to_numpy() - centres.loc[known.id2].to_numpy(), axis=1)
+    drawn = known[length <= 2 * (radius.loc[known.id1].to_numpy() + radius.loc[known.id2].to_numpy())]
     # The key is text in pixels from the lower left corner: VTK's legend box scales its text
     # to the box and cut the labels off at the window's edge.
     for row, (intact, colour, name) in enumerate(((1, "green", "intact"), (0, "red", "broken"))):
-        chosen = known[known.intact == intact]
+        chosen = drawn[drawn.intact == intact]
         if chosen.empty:
             continue
         points = np.vstack([centres.loc[chosen.id1].to_numpy(), centres.loc[chosen.id2].to_numpy()])
         count = len(chosen)
         lines = np.column_stack([np.full(count, 2), np.arange(count), np.arange(count) + count]).ravel()
         plotter.add_mesh(pv.PolyData(points, lines=lines), color=colour, line_width=3)
-        plotter.add_text(f"{name} bonds ({count})", position=(12, 40 - 28 * row), font_size=12,
-                         color=colour)
+        plotter.add_text(f"{name} bonds ({(known.intact == intact).sum()})",
+                         position=(12, 40 - 28 * row), font_size=12, color=colour)
     plotter.add_text("Triaxial specimen after loading (axis y)", font_size=10)
     plotter.camera_position = "iso"
     write_screenshot(plotter, out)

@@ -60,6 +60,11 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # the starting soil peaked at 1.6-8 % strain at these stresses, and one specimen of 27 was
   # still hardening at 10 % (size study, measured): the test goes on to 15 %
   max_axial_strain: 0.15
+  # A periodic cell: no wall layer, so the specimen is the packing's interior. Consolidated
+  # with friction 0.1 it holds the bed's porosity, 1 - 1850/3080 = 0.40 (measured 0.396 at
+  # 1 kPa, 0.405 at 10 kPa; frictionless it packs to 0.36, between walls to 0.42).
+  boundary: periodic
+  consolidation_friction: 0.1
 
 shear_box:
   specimen_particles: 400
@@ -76,12 +81,13 @@ calibration:
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
   # Where the YADE loop starts. From Table 3's own values (friction 0.3, factor 1: c ~ 0,
-  # phi 43.5 deg at these stresses) it needs more than 4 rounds. At the quick case's answer
-  # (friction 0.17, bond strengths x 37) five of these nine specimens gave c = 15.2 +- 3.5 kPa,
-  # phi = 26.0 +- 7.7 deg (measured); the loop's own step from there is this start.
+  # phi 43.5 deg between walls) it needs more than 4 rounds. The walled specimens converged
+  # at friction 0.294, bond strengths x 18.8; in the periodic cell two specimens there gave
+  # phi ~ 21 deg, c ~ 8 kPa, and dphi/dmu ~ 80 deg puts the friction near 0.40. From here the
+  # loop converged in round 3 (c = 6702 +- 764 Pa, phi = 32.81 +- 2.13 deg, measured).
   start:
-    friction: 0.245
-    strength_scale: 17.3
+    friction: 0.40
+    strength_scale: 19.0
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)

@@ -62,6 +62,8 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # the starting soil peaked at 1.6-8 % strain at these stresses, and one specimen of 27 was
   # still hardening at 10 % (size study, measured): the test goes on to 15 %
   max_axial_strain: 0.15
+  boundary: periodic              # as config/paper.yaml: the bed's porosity, no wall layer
+  consolidation_friction: 0.1
 
 shear_box:
   specimen_particles: 400
@@ -77,6 +79,9 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
+  start:                          # config/paper.yaml's: its round 0 is this study's factor 1
+    friction: 0.40
+    strength_scale: 19.0
 
 size_study:
   particle_factors: [0.5, 1, 2]

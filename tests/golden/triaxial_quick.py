@@ -56,7 +56,7 @@ solid = sum(n * 4.0 / 3.0 * math.pi * r**3 for r, n in zip(CLASS_RADII, CLASS_CO
 side = (solid / 0.25) ** (1.0 / 3.0)
 # Boundary of the triaxial specimen: six frictionless walls, servo-controlled by
 # TriaxialStressController. Defines triax, CONSOLIDATED_UNBALANCED, stresses(), dimensions(),
-# porosity(), start_loading() and position() for triaxial.py.j2.
+# porosity() and start_loading() for triaxial.py.j2.
 O.bodies.append(aabbWalls([Vector3(0, 0, 0), Vector3(side, side, side)], thickness=0,
                           material="walls"))
 triax = TriaxialStressController(thickness=0, stressMask=7, internalCompaction=False,
@@ -89,9 +89,6 @@ def start_loading():
     triax.goal2 = -STRAIN_RATE
     triax.goal1 = triax.goal3 = -SIGMA3
 
-
-def position(body):
-    return body.state.pos
 
 for centre, radius in loose_cloud((side, side, side), CLASS_RADII, CLASS_COUNTS, SEED):
     O.bodies.append(sphere(centre, radius, material="soil"))
@@ -180,7 +177,7 @@ intact = set(bonded_pairs())
 with open("spheres.csv", "w", newline="") as fh:
     writer = csv.writer(fh)
     writer.writerow(["id", "x_m", "y_m", "z_m", "radius_m"])
-    writer.writerows([b.id] + ["%.6g" % v for v in (*position(b), b.shape.radius)] for b in spheres)
+    writer.writerows([b.id] + ["%.6g" % v for v in (*b.state.pos, b.shape.radius)] for b in spheres)
 with open("bonds.csv", "w", newline="") as fh:
     writer = csv.writer(fh)
     writer.writerow(["id1", "id2", "intact"])
