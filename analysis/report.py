@@ -83,8 +83,9 @@ AGREEMENT_NOTE = (
     f"{100 * AGREEMENT_FRACTION:g} % of c). The YADE "
     "shear box tests the same material in plane strain on a plane it imposes, where the "
     "triaxial specimen chooses its own under axisymmetric loading, and its specimen is 6 "
-    "largest diameters wide: a box reads higher phi and c than a triaxial test on dense "
-    "packings. The LIGGGHTS box tests the bin's soil, another contact model calibrated to the "
+    "largest diameters wide between rigid frames: a box reads a higher phi than a triaxial "
+    "test on dense packings, and a steeper line meets the axis lower, so its c differs too. "
+    "The LIGGGHTS box tests the bin's soil, another contact model calibrated to the "
     "same target; its difference is that of the two calibrations' outcomes.")
 
 

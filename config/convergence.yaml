@@ -60,6 +60,8 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # the starting soil peaked at 1.6-8 % strain at these stresses, and one specimen of 27 was
   # still hardening at 10 % (size study, measured): the test goes on to 15 %
   max_axial_strain: 0.15
+  boundary: periodic              # as config/paper.yaml
+  consolidation_friction: 0.1
 
 shear_box:
   specimen_particles: 400
@@ -75,13 +77,9 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
-  # Where the YADE loop starts. From Table 3's own values (friction 0.3, factor 1: c ~ 0,
-  # phi 43.5 deg at these stresses) it needs more than 4 rounds. At the quick case's answer
-  # (friction 0.17, bond strengths x 37) five of these nine specimens gave c = 15.2 +- 3.5 kPa,
-  # phi = 26.0 +- 7.7 deg (measured); the loop's own step from there is this start.
-  start:
-    friction: 0.245
-    strength_scale: 17.3
+  start:                          # as config/paper.yaml (the two share the YADE calibration)
+    friction: 0.40
+    strength_scale: 19.0
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)

@@ -46,6 +46,8 @@ triaxial:
   confining_pressures_pa: [10000, 40000]
   strain_rate_1_s: 0.025
   max_axial_strain: 0.15
+  boundary: periodic              # as config/quick.yaml
+  consolidation_friction: 0.1
 
 shear_box:
   specimen_particles: 300       # fewer leave the LIGGGHTS shear box too noisy to calibrate on
@@ -65,8 +67,8 @@ calibration:
   max_iterations: 4
   # as config/quick.yaml (the two share their calibrations)
   start:
-    friction: 0.17
-    strength_scale: 37.0
+    friction: 0.25
+    strength_scale: 32.0
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)

@@ -46,6 +46,11 @@ triaxial:
   confining_pressures_pa: [10000, 40000]
   strain_rate_1_s: 0.025
   max_axial_strain: 0.15
+  # a periodic cell at friction 0.1 while consolidated, as config/paper.yaml (porosity
+  # 0.39 measured; frictionless between walls 150 spheres hold 0.44, much of it the wall
+  # layer)
+  boundary: periodic
+  consolidation_friction: 0.1
 
 shear_box:
   specimen_particles: 300       # fewer leave the LIGGGHTS shear box too noisy to calibrate on
@@ -63,11 +68,13 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
-  # where an earlier run of this loop converged, in its 6th round from Table 3's values
-  # (friction 0.3, factor 1: c ~ 0, phi 43.8 deg): c = 6632 Pa, phi = 32.63 deg, measured
+  # In the periodic cell the loop from friction 0.17, bonds x 37 (where it converged
+  # between walls) did not converge in 4 rounds (c 12.4, 2.9, 5.6, 8.8 kPa; phi 22.0, 38.1,
+  # 34.8, 30.4 deg); from this start, between its last two rounds, it converged in round 1:
+  # c = 7059 +- 3028 Pa, phi = 32.88 +- 2.44 deg (measured)
   start:
-    friction: 0.17
-    strength_scale: 37.0
+    friction: 0.25
+    strength_scale: 32.0
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)

@@ -163,7 +163,8 @@ def test_periodic_cell_packs_denser_than_walls(tmp_path, quick, bonded_material)
     # face, a periodic cell has none (measured with 150 spheres: porosity 0.44 against 0.35).
     porosity = {}
     for boundary in ("walls", "periodic"):
-        config = small(quick, triaxial={"max_axial_strain": 0.002, "boundary": boundary})
+        config = small(quick, triaxial={"max_axial_strain": 0.002, "boundary": boundary,
+                                        "consolidation_friction": 0.0})
         record = run_triaxial_script(config, bonded_material,
                                      config["triaxial"]["confining_pressures_pa"][0],
                                      tmp_path / boundary)
@@ -182,7 +183,12 @@ def test_strength_rises_with_confinement_and_gives_finite_friction_angle(triaxia
 
 
 def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_material):
-    config = small(quick, shear_box={"max_shear_displacement": 0.05, "specimen_particles": 150})
+    # A dense specimen (consolidated frictionless). At the quick config's friction 0.1 this
+    # 150-sphere box at 1 kPa dilates before its peak and collapses after it, faster than the
+    # lid follows: the stress swung 0.16-2.9 kPa (median 0.83), measured; the fit takes the
+    # stress acting at each peak.
+    config = small(quick, shear_box={"max_shear_displacement": 0.05, "specimen_particles": 150},
+                   triaxial={"consolidation_friction": 0.0})
     peaks = {}
     for stress in config["shear_box"]["normal_stresses_pa"]:
         folder = tmp_path / f"s{stress:g}"

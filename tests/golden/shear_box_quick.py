@@ -20,7 +20,7 @@ SERVO_EVERY = 10
 # Soil spheres: CohFrictMat, consolidated with consolidation_friction (the test's own friction
 # is set after consolidation); bonds (CohFrictPhys) are made only on command. Walls never bond.
 O.materials.append(CohFrictMat(
-    young=31994880.81906895, poisson=0.25, frictionAngle=math.atan(0.0),
+    young=31994880.81906895, poisson=0.25, frictionAngle=math.atan(0.1),
     density=DENSITY, isCohesive=True, normalCohesion=314159.2653589793,
     shearCohesion=3141.592653589793, momentRotationLaw=True, etaRoll=0.3,
     alphaKr=2.0, fragile=True, label="soil"))

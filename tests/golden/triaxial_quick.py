@@ -19,7 +19,7 @@ RECORD_EVERY = 200
 # Soil spheres: CohFrictMat, consolidated with consolidation_friction (the test's own friction
 # is set after consolidation); bonds (CohFrictPhys) are made only on command. Walls never bond.
 O.materials.append(CohFrictMat(
-    young=31994880.81906895, poisson=0.25, frictionAngle=math.atan(0.0),
+    young=31994880.81906895, poisson=0.25, frictionAngle=math.atan(0.1),
     density=DENSITY, isCohesive=True, normalCohesion=314159.2653589793,
     shearCohesion=3141.592653589793, momentRotationLaw=True, etaRoll=0.3,
     alphaKr=2.0, fragile=True, label="soil"))
@@ -54,40 +54,54 @@ def loose_cloud(size, radii, counts, seed):
 # A loose cloud, a quarter solid, in a cube sized for the requested spheres.
 solid = sum(n * 4.0 / 3.0 * math.pi * r**3 for r, n in zip(CLASS_RADII, CLASS_COUNTS))
 side = (solid / 0.25) ** (1.0 / 3.0)
-# Boundary of the triaxial specimen: six frictionless walls, servo-controlled by
-# TriaxialStressController. Defines triax, CONSOLIDATED_UNBALANCED, stresses(), dimensions(),
-# porosity() and start_loading() for triaxial.py.j2.
-O.bodies.append(aabbWalls([Vector3(0, 0, 0), Vector3(side, side, side)], thickness=0,
-                          material="walls"))
-triax = TriaxialStressController(thickness=0, stressMask=7, internalCompaction=False,
-                                 goal1=-SIGMA3, goal2=-SIGMA3, goal3=-SIGMA3, max_vel=1.0)
-CONSOLIDATED_UNBALANCED = 0.01
+# Boundary of the triaxial specimen: a periodic cell, no walls, deformed by PeriTriaxController
+# (the representative volume of the packing without the looser layer that walls leave).
+# Defines triax, CONSOLIDATED_UNBALANCED, stresses(), dimensions(), porosity() and
+# start_loading() for triaxial.py.j2.
+O.periodic = True
+O.cell.hSize = Matrix3(side, 0, 0, 0, side, 0, 0, 0, side)
+
+
+def servo_done():
+    """PeriTriaxController pauses the run when its goal is met unless it has a hook; the
+    loops of triaxial.py.j2 decide when a stage ends."""
+
+
+triax = PeriTriaxController(goal=(-SIGMA3, -SIGMA3, -SIGMA3), stressMask=7, dynCell=True,
+                            maxStrainRate=(0.5, 0.5, 0.5), maxUnbalanced=0.01,
+                            relStressTol=0.01, globUpdate=5, doneHook="servo_done()")
+# With no wall to rest on, a consolidated periodic packing under a servo-held cell keeps an
+# unbalanced force of 0.02-0.05 (measured on 600 spheres); the walls' 0.01 is never reached.
+CONSOLIDATED_UNBALANCED = 0.05
 
 
 def stresses():
-    """(sigma1, sigma3), compression positive: sigma1 on the y walls, sigma3 the mean of x, z.
-
-    triax.stress(i) is the stress on wall i, compression negative on both walls of a pair.
-    """
-    sx = -0.5 * (triax.stress(triax.wall_left_id)[0] + triax.stress(triax.wall_right_id)[0])
-    sy = -0.5 * (triax.stress(triax.wall_bottom_id)[1] + triax.stress(triax.wall_top_id)[1])
-    sz = -0.5 * (triax.stress(triax.wall_back_id)[2] + triax.stress(triax.wall_front_id)[2])
-    return sy, 0.5 * (sx + sz)
+    """(sigma1, sigma3), compression positive, from the cell's stress tensor (Love-Weber)."""
+    s = triax.stress
+    return -s[1], -0.5 * (s[0] + s[2])
 
 
 def dimensions():
-    return triax.width, triax.height, triax.depth
+    return tuple(O.cell.size)
 
 
 def porosity():
-    return triax.porosity
+    return 1 - solid / O.cell.volume
 
 
 def start_loading():
-    """Strain rate along y, sigma3 held on x and z."""
+    """Strain rate along y, sigma3 held on x and z.
+
+    A strain-controlled axis of PeriTriaxController moves towards its goal (a logarithmic
+    strain) at up to maxStrainRate: the goal lies past the end of the test, so the rate holds.
+    """
     triax.stressMask = 5
-    triax.goal2 = -STRAIN_RATE
-    triax.goal1 = triax.goal3 = -SIGMA3
+    triax.goal = (-SIGMA3, triax.strain[1] + math.log(1 - MAX_STRAIN) - 0.1, -SIGMA3)
+    triax.maxStrainRate = (10 * STRAIN_RATE, STRAIN_RATE, 10 * STRAIN_RATE)
+    # The cell's default mass (the spheres') lets sigma3 swing by 10 % when bonds break at
+    # the peak; a hundredth of it holds sigma3 within about 1 % (measured: 150 spheres at
+    # 10 kPa, the peak moved by 1 %).
+    triax.mass = 0.01 * triax.mass
 
 
 for centre, radius in loose_cloud((side, side, side), CLASS_RADII, CLASS_COUNTS, SEED):
