@@ -78,6 +78,7 @@ DRAFT_NOTE = ("Each pass's draft is the mean of -Fx while the tool's front lies 
               "measured mid-pass). With several beds (replicates) the 95 % interval is "
               "t(0.975, n - 1) standard errors of the beds' drafts; with one, it comes from "
               "the force series' effective sample size.")
+BOUNDARY_WORDS = {"walls": "between walls", "periodic": "periodic cell"}
 AGREEMENT_NOTE = (
     f"Differences from the YADE triaxial test (agreed: within {AGREEMENT_DEG:g} deg and "
     f"{100 * AGREEMENT_FRACTION:g} % of c). The YADE "
@@ -148,7 +149,8 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
     strengths = pd.DataFrame([
         {"source": "target", "cohesion_pa": calibration["target_cohesion_pa"],
          "friction_angle_deg": calibration["target_friction_angle_deg"], "note": calibration["target_source"]},
-        {"source": "YADE triaxial (bonded)", **_estimate(calibration, "yade", "converged")},
+        {"source": f"YADE triaxial (bonded, {BOUNDARY_WORDS[calibration['yade_triaxial_boundary']]})",
+         **_estimate(calibration, "yade", "converged")},
         {"source": "LIGGGHTS shear box (hysteresis soil)",
          **_estimate(calibration, "liggghts", "liggghts_converged")},
         {"source": "YADE shear box (check)", "cohesion_pa": calibration["shear_box_cohesion_pa"],

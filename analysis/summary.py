@@ -49,11 +49,12 @@ def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict) -> list[d
     return rows
 
 
-def build_summary(inputs: Mapping[str, str], *, config_name: str, swept_columns=(),
-                  summary_dir) -> dict:
+def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_boundary: str,
+                  swept_columns=(), summary_dir) -> dict:
     """Collect the tables of one run into one dict. ``inputs`` are the summary rule's named
     inputs (``dempipe.plan.Plan.summary_inputs``); figure paths are made relative to
-    ``summary_dir``; each pass entry carries the swept parameters' columns too."""
+    ``summary_dir``; each pass entry carries the swept parameters' columns too;
+    ``triaxial_boundary`` is how the YADE specimens were held (config triaxial.boundary)."""
     packing = read_json(inputs["packing"])
     material = read_json(inputs["yade_material"])
     liggghts = read_json(inputs["liggghts_material"])
@@ -76,6 +77,7 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, swept_columns=
             "yade_friction_angle_ci95_deg": material["friction_angle_ci95_deg"],
             "yade_interval_within_tolerance": material["interval_within_tolerance"],
             "specimens_per_fit": {"yade": material["specimens"], "liggghts": liggghts["specimens"]},
+            "yade_triaxial_boundary": triaxial_boundary,
             "iterations": material["iterations"],
             "converged": material["converged"],
             "micro": material["micro"],

@@ -87,7 +87,8 @@ def run(tmp_path):
 
 def test_the_summary_gathers_and_derives(run):
     out, inputs = run
-    summary = build_summary(inputs, config_name="quick", summary_dir=str(out))
+    summary = build_summary(inputs, config_name="quick", triaxial_boundary="periodic",
+                            summary_dir=str(out))
     calibration = summary["calibration"]
     assert calibration["calibration_keys"] == {"yade": "0123456789ab", "liggghts": "abcdef012345"}
     agreement = {row["test"]: row for row in calibration["test_agreement"]}
@@ -106,7 +107,8 @@ def test_the_summary_gathers_and_derives(run):
 
 def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     out, inputs = run
-    summary = build_summary(inputs, config_name="quick", summary_dir=str(out))
+    summary = build_summary(inputs, config_name="quick", triaxial_boundary="periodic",
+                            summary_dir=str(out))
     config = tmp_path / "quick.yaml"
     config.write_text("seed: 1  # <script>alert(1)</script>\n")
     report_inputs = {
@@ -127,6 +129,8 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "15080" in page and "1.508e+04" not in page
     assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
     assert "Table 2: calibration history, liggghts" in page
+    # how the YADE specimens were held is part of how their c and phi were measured
+    assert "YADE triaxial (bonded, periodic cell)" in page
 
 
 def test_measured_drafts_are_merged_on_the_conditions_both_have(tmp_path):

@@ -10,7 +10,8 @@ rule summary:
     params:
         config_name=config_name(CONFIG_FILE),
         swept=PLAN.swept,
+        triaxial_boundary=CFG["triaxial"]["boundary"],
     log:
         f"{OUT}/logs/summary.log",
     run:
-        logged(log[0], rule, write_summary, output.summary, input, config_name=params.config_name, swept_columns=params.swept)
+        logged(log[0], rule, write_summary, output.summary, input, config_name=params.config_name, swept_columns=params.swept, triaxial_boundary=params.triaxial_boundary)
