@@ -61,6 +61,8 @@ triaxial:
   # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3)
   strain_rate_1_s: 0.009
   max_axial_strain: 0.15
+  boundary: periodic              # as config/paper.yaml: the bed's porosity, no wall layer
+  consolidation_friction: 0.1
 
 shear_box:
   specimen_particles: 400
