@@ -94,7 +94,8 @@ def render_specimen(spheres_path, bonds_path, out) -> None:
 
     pv.OFF_SCREEN = True
     spheres, bonds = pd.read_csv(spheres_path), pd.read_csv(bonds_path)
-    centres = spheres.set_index("id")[["x_m", "y_m", "z_m"]]
+    by_id = spheres.set_index("id")
+    centres = by_id[["x_m", "y_m", "z_m"]]
     cloud = pv.PolyData(spheres[["x_m", "y_m", "z_m"]].to_numpy())
     cloud["radius"] = spheres.radius_m.to_numpy()
     balls = cloud.glyph(geom=pv.Sphere(radius=1.0, theta_resolution=12, phi_resolution=12),
@@ -104,9 +105,9 @@ def render_specimen(spheres_path, bonds_path, out) -> None:
     known = bonds[bonds.id1.isin(centres.index) & bonds.id2.isin(centres.index)]
     # In a periodic cell a bond made across the boundary joins spheres a cell apart: drawn,
     # it would cross the whole specimen, so only bonds shorter than a sphere pair are shown.
-    radius = spheres.set_index("id").radius_m
     length = np.linalg.norm(centres.loc[known.id1].to_numpy() - centres.loc[known.id2].to_numpy(), axis=1)
-    drawn = known[length <= 2 * (radius.loc[known.id1].to_numpy() + radius.loc[known.id2].to_numpy())]
+    reach = 2 * (by_id.radius_m.loc[known.id1].to_numpy() + by_id.radius_m.loc[known.id2].to_numpy())
+    drawn = known[length <= reach]
     # The key is text in pixels from the lower left corner: VTK's legend box scales its text
     # to the box and cut the labels off at the window's edge.
     for row, (intact, colour, name) in enumerate(((1, "green", "intact"), (0, "red", "broken"))):
