@@ -77,9 +77,10 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
-  start:                          # as config/paper.yaml (the two share the YADE calibration)
-    friction: 0.40
-    strength_scale: 19.0
+  start:                          # as config/paper.yaml (the two share both calibrations)
+    friction: 0.4224
+    strength_scale: 20.31
+  specimens_per_stress: 6
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)

@@ -82,12 +82,15 @@ calibration:
   max_iterations: 4
   # Where the YADE loop starts. From Table 3's own values (friction 0.3, factor 1: c ~ 0,
   # phi 43.5 deg between walls) it needs more than 4 rounds. The walled specimens converged
-  # at friction 0.294, bond strengths x 18.8; in the periodic cell two specimens there gave
-  # phi ~ 21 deg, c ~ 8 kPa, and dphi/dmu ~ 80 deg puts the friction near 0.40. From here the
-  # loop converged in round 3 (c = 6702 +- 764 Pa, phi = 32.81 +- 2.13 deg, measured).
+  # at friction 0.294, bond strengths x 18.8; in the periodic cell the loop with 3 specimens
+  # per stress went from friction 0.40, bonds x 19.0 to here in 3 rounds (c = 6702 +- 764 Pa,
+  # phi = 32.81 +- 2.13 deg, measured), so a calibration with more specimens starts here.
   start:
-    friction: 0.40
-    strength_scale: 19.0
+    friction: 0.4224
+    strength_scale: 20.31
+  # Six packings per stress in both engines: with three, the 95 % intervals were YADE
+  # c +- 764 Pa, phi +- 2.13 deg and LIGGGHTS +- 1505 Pa, +- 7.37 deg (tolerance 706 Pa, 1 deg).
+  specimens_per_stress: 6
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
