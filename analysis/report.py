@@ -93,9 +93,12 @@ AGREEMENT_NOTE = (
 def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
     """One engine's calibrated c and phi with their 95 % intervals, and what they mean."""
     specimens = calibration["specimens_per_fit"][engine]
+    needed = calibration[f"{engine}_specimens_for_tolerance"]
     interval = ("the 95 % intervals lie inside the tolerance"
                 if calibration[f"{engine}_interval_within_tolerance"]
-                else "the 95 % intervals do NOT lie inside the tolerance")
+                else "the 95 % intervals do NOT lie inside the tolerance"
+                + ("" if needed is None else
+                   f" (at this scatter about {needed} specimens would narrow them to it)"))
     return {
         "cohesion_pa": calibration[f"{engine}_cohesion_pa"],
         "cohesion_ci95_pa": calibration[f"{engine}_cohesion_ci95_pa"],

@@ -76,6 +76,8 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "yade_cohesion_ci95_pa": material["cohesion_ci95_pa"],
             "yade_friction_angle_ci95_deg": material["friction_angle_ci95_deg"],
             "yade_interval_within_tolerance": material["interval_within_tolerance"],
+            # specimens whose fit would narrow both intervals to the tolerance, at this scatter
+            "yade_specimens_for_tolerance": material["specimens_for_tolerance"],
             "specimens_per_fit": {"yade": material["specimens"], "liggghts": liggghts["specimens"]},
             "yade_triaxial_boundary": triaxial_boundary,
             "iterations": material["iterations"],
@@ -86,6 +88,7 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "liggghts_cohesion_ci95_pa": liggghts["cohesion_ci95_pa"],
             "liggghts_friction_angle_ci95_deg": liggghts["friction_angle_ci95_deg"],
             "liggghts_interval_within_tolerance": liggghts["interval_within_tolerance"],
+            "liggghts_specimens_for_tolerance": liggghts["specimens_for_tolerance"],
             "liggghts_iterations": liggghts["iterations"],
             "liggghts_converged": liggghts["converged"],
             "liggghts_soil": liggghts["liggghts"],

@@ -12,7 +12,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from calibration.loop import Settings, best, converged, interval_within_tolerance, propose
+from calibration.loop import (Settings, best, converged, interval_within_tolerance, propose,
+                              specimens_for_tolerance)
 from calibration.materials import yade_material
 from calibration.mohr import fit_envelope
 from calibration.shear_box import fit_shear
@@ -118,6 +119,8 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
     table = history_table(fits, engine, sections)
     write_csv(history_csv, table)
     chosen = best(fits, target, settings)
+    inside = interval_within_tolerance(chosen, target, settings)
+    needed = specimens_for_tolerance(chosen, target, settings)
     write_text(history_md, f"# {engine} calibration history ({VIRTUAL_TESTS[engine]} test; "
                            f"target: c = {target['cohesion_pa']:.4g} Pa, "
                            f"phi = {target['friction_angle_deg']:.4g} deg; {target['source']})\n\n"
@@ -130,9 +133,10 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
                            f"phi = {chosen['friction_angle_deg']:.4g} +- "
                            f"{chosen['friction_angle_ci95_deg']:.2g} deg (95 % intervals of the "
                            f"fit through {chosen['points']} specimens' peaks); the intervals "
-                           + ("lie" if interval_within_tolerance(chosen, target, settings) else
-                              "do NOT lie")
-                           + " inside the tolerance.\n")
+                           + ("lie" if inside else "do NOT lie") + " inside the tolerance"
+                           + ("" if inside or needed is None else
+                              f"; at this scatter about {needed} specimens would narrow them to it")
+                           + ".\n")
     micro = {"friction": chosen["friction"], "strength_scale": chosen["strength_scale"]}
     material = {
         "engine": engine,
@@ -146,7 +150,9 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
         "cohesion_ci95_pa": chosen["cohesion_ci95_pa"],
         "friction_angle_ci95_deg": chosen["friction_angle_ci95_deg"],
         "specimens": chosen["points"],
-        "interval_within_tolerance": interval_within_tolerance(chosen, target, settings),
+        "interval_within_tolerance": inside,
+        # specimens whose fit would have half-widths at the tolerance (loop.specimens_for_tolerance)
+        "specimens_for_tolerance": needed,
         "micro": micro,
         **model_parameters(engine, micro, sections),
     }

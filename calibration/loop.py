@@ -79,6 +79,19 @@ def interval_within_tolerance(result: dict, target: dict, settings: Settings) ->
                 and dc + half_c <= settings.cohesion_tolerance_fraction)
 
 
+def specimens_for_tolerance(result: dict, target: dict, settings: Settings) -> int | None:
+    """How many specimens the fit would need for both 95 % half-widths to shrink to the
+    tolerance, at the scatter it has: a half-width falls as one over the root of the count.
+    The t quantile falls too, so the count is an upper estimate. None when an interval is
+    unknown."""
+    scale = settings.cohesion_scale(target["cohesion_pa"])
+    ratios = (result["friction_angle_ci95_deg"] / settings.friction_angle_tolerance_deg,
+              result["cohesion_ci95_pa"] / scale / settings.cohesion_tolerance_fraction)
+    if not all(math.isfinite(ratio) for ratio in ratios):
+        return None
+    return math.ceil(result["points"] * max(ratios) ** 2)
+
+
 def score(result: dict, target: dict, settings: Settings) -> float:
     """Distance from the target in tolerances, both axes together (Euclidean): when one of c
     and phi cannot be reached, the other still decides."""

@@ -11,7 +11,7 @@ import math
 
 import pytest
 
-from calibration.loop import Settings, best, converged, propose, score
+from calibration.loop import Settings, best, converged, propose, score, specimens_for_tolerance
 
 SETTINGS = Settings(friction_angle_tolerance_deg=1.0, cohesion_tolerance_fraction=0.1,
                     friction_min=0.05, friction_max=1.5, strength_scale_min=1e-4,
@@ -86,6 +86,21 @@ def test_best_prefers_converged_then_the_closest_on_both_axes():
     assert best([phi_off, phi_matched], target, SETTINGS) is phi_matched
 
 
+def test_specimens_for_tolerance_scale_with_the_square_of_the_wider_interval():
+    target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
+    at_tolerance = {"points": 9, "friction_angle_ci95_deg": 1.0, "cohesion_ci95_pa": 500.0}
+    assert specimens_for_tolerance(at_tolerance, target, SETTINGS) == 9
+    # twice the tolerance in phi: four times the specimens; c's interval is then narrower
+    assert specimens_for_tolerance({**at_tolerance, "friction_angle_ci95_deg": 2.0},
+                                   target, SETTINGS) == 36
+    # c's 1413 Pa is twice its 706.5 Pa tolerance and decides
+    assert specimens_for_tolerance({**at_tolerance, "cohesion_ci95_pa": 1413.0},
+                                   target, SETTINGS) == 36
+    # two points leave no interval, so no count
+    assert specimens_for_tolerance({**at_tolerance, "cohesion_ci95_pa": math.nan},
+                                   target, SETTINGS) is None
+
+
 def test_history_and_material_files_from_synthetic_fits(tmp_path):
     import json
 
@@ -115,6 +130,9 @@ def test_history_and_material_files_from_synthetic_fits(tmp_path):
         9.0 * config["bond"]["normal_strength_pa"])
     # 6900 +- 900 Pa reaches outside 7065 +- 706.5 Pa: the interval is not inside the tolerance
     assert not material["interval_within_tolerance"]
+    # c's +- 900 Pa against its 706.5 Pa tolerance: 9 x (900 / 706.5)^2 = 14.6 specimens
+    assert material["specimens_for_tolerance"] == 15
     text = (tmp_path / "h.md").read_text()
     assert "15080" in text and "e+04" not in text
     assert "Chosen: iteration 2 (converged)" in text and "do NOT lie" in text
+    assert "about 15 specimens would narrow them" in text

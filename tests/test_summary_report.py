@@ -23,6 +23,7 @@ def material(engine: str, c: float, phi: float, converged: bool) -> dict:
              else {"friction": 0.42, "plasticity_depth": 0.05})
     return {"cohesion_pa": c, "friction_angle_deg": phi, "cohesion_ci95_pa": 900.0,
             "friction_angle_ci95_deg": 1.5, "interval_within_tolerance": False, "specimens": 6,
+            "specimens_for_tolerance": 14,
             "iterations": 3, "converged": converged, "micro": {"friction": 0.3, "strength_scale": 1.2},
             "target": TARGET, "test": "triaxial" if engine == "yade" else "shear_box", engine: model}
 
@@ -128,6 +129,7 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     # a cohesion of 15 kPa beside one of 7 kPa, both plain
     assert "15080" in page and "1.508e+04" not in page
     assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
+    assert "about 14 specimens would narrow them to it" in page
     assert "Table 2: calibration history, liggghts" in page
     # how the YADE specimens were held is part of how their c and phi were measured
     assert "YADE triaxial (bonded, periodic cell)" in page

@@ -29,15 +29,17 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     text = result.stdout + result.stderr
     assert "results/paper/summary.json" in text
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
-    # every stress on three specimens (packing seeds), in both engines, in the calibration
+    # every stress on six specimens (packing seeds), in both engines, in the calibration
     # store that every config on this soil shares
+    per_stress = paper["calibration"]["specimens_per_stress"]
+    assert per_stress == 6
     yade, liggghts = (CALIBRATION.format(engine=e) for e in ("yade", "liggghts"))
-    for seed in (1, 2, 3):
+    for seed in range(1, per_stress + 1):
         for pressure in paper["triaxial"]["confining_pressures_pa"]:
             assert re.search(f"{yade}/iter0/sigma3_pa~{pressure}/seed~{seed}/curve.csv", text)
         for stress in paper["shear_box"]["normal_stresses_pa"]:
             assert re.search(f"{liggghts}/iter0/sigma_n_pa~{stress}/seed~{seed}/shear.txt", text)
-    runs = 3 * len(paper["triaxial"]["confining_pressures_pa"])
+    runs = per_stress * len(paper["triaxial"]["confining_pressures_pa"])
     assert re.search(rf"^run_triaxial\s+{runs}$", text, re.M)
     # Figs. 12-14's grid (6 rake angles x 5 speeds at 20 cm) on three beds and Fig. 11's
     # validation pass on four
@@ -152,6 +154,9 @@ def test_quick_dag_end_to_end(quick_run):
     for engine in ("yade", "liggghts"):
         assert 0 < cal[f"{engine}_cohesion_ci95_pa"] < 1e5
         assert 0 < cal[f"{engine}_friction_angle_ci95_deg"] < 45
+        # wider intervals than the tolerance ask for more specimens than the fit has
+        if not cal[f"{engine}_interval_within_tolerance"]:
+            assert cal[f"{engine}_specimens_for_tolerance"] > cal["specimens_per_fit"][engine]
     # the passes run the calibrated soil: its plasticity depth is in every pass deck
     depth = liggghts["liggghts"]["plasticity_depth"]
     for deck in (out / "passes").rglob("pass.in"):
