@@ -44,14 +44,19 @@ def shear_box_context(seed: int, particles: dict, material: dict, shear_box: dic
     }
 
 
+def solid_volume(particles: dict, count: int) -> float:
+    """The volume of ``count`` spheres of the config's size classes."""
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    return sum(n * 4.0 / 3.0 * math.pi * r**3
+               for r, n in zip(radii, contact.class_counts(radii, count)))
+
+
 def shear_box_geometry(particles: dict, count: int) -> dict:
     """The shear box both engines use: its side holds the consolidated specimen (about 0.58
     solid) 0.6 sides high; the shear plane is at half that height. The loose cloud it starts
     from fills a quarter of its column."""
-    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
-                                   particles["size_classes"])
-    solid = sum(n * 4.0 / 3.0 * math.pi * r**3
-                for r, n in zip(radii, contact.class_counts(radii, count)))
+    solid = solid_volume(particles, count)
     side = (solid / (0.58 * 0.6)) ** (1.0 / 3.0)
     return {"side": side, "plane": 0.3 * side, "cloud_height": solid / (0.25 * side**2)}
 

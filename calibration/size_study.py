@@ -17,12 +17,12 @@ import math
 import pandas as pd
 
 from calibration.iteration import fit_strength
-from calibration.shear_box import shear_box_geometry, shear_strength_table
+from calibration.shear_box import shear_box_geometry, shear_strength_table, solid_volume
 from calibration.triaxial import runs_table
 from dempipe.atomic import read_json, write_csv, write_json
 from dempipe.plan import TESTS
 
-TABLE_COLUMNS = ("test", "particles", "particle_factor", "box_side_largest_diameters", "points",
+TABLE_COLUMNS = ("test", "particles", "particle_factor", "specimen_side_largest_diameters", "points",
                  "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",
                  "friction_angle_ci95_deg")
 
@@ -35,15 +35,23 @@ def strength_table(test: str, runs: list[tuple[float, str]]) -> pd.DataFrame:
     return shear_strength_table(runs)
 
 
+def specimen_side(test: str, table: pd.DataFrame, particles: int, particle_dict: dict) -> float:
+    """The side of a test's specimen: the shear box's, or that of the cube the triaxial
+    specimens fill at their measured consolidated porosity (the mean over the table's runs)."""
+    if TESTS[test][1] == "triaxial":
+        solid = solid_volume(particle_dict, particles)
+        return (solid / (1.0 - table.porosity_consolidated.mean())) ** (1.0 / 3.0)
+    return shear_box_geometry(particle_dict, particles)["side"]
+
+
 def write_size_fit(test: str, runs: list[tuple[float, str]], table_path, fit_path, *,
                    particles: int, particle_factor: float, particle_dict: dict) -> dict:
     """One test at one size: its peaks table and pooled Coulomb fit."""
     table = strength_table(test, runs)
     write_csv(table_path, table)
-    side = shear_box_geometry(particle_dict, particles)["side"]
+    side = specimen_side(test, table, particles, particle_dict)
     fit = {"test": test, "particles": particles, "particle_factor": particle_factor,
-           # the triaxial specimen is a cube of the same solid at about the same porosity
-           "box_side_largest_diameters": side / (2 * particle_dict["radius_max_m"]),
+           "specimen_side_largest_diameters": side / (2 * particle_dict["radius_max_m"]),
            **fit_strength(table, TESTS[test][1]).as_dict()}
     write_json(fit_path, fit)
     return fit

@@ -8,7 +8,8 @@ import pandas as pd
 import pytest
 
 from calibration.loop import Settings
-from calibration.size_study import verdicts, write_size_study
+from calibration.shear_box import shear_box_geometry
+from calibration.size_study import specimen_side, verdicts, write_size_study
 from dempipe.plan import particle_counts, specimens
 from dempipe.atomic import read_json, write_json
 from dempipe.config import load_config
@@ -35,10 +36,26 @@ def test_counts_are_multiples_of_each_tests_specimen(config):
     assert particle_counts({**config, "size_study": {"particle_factors": []}}, "yade_triaxial") == []
 
 
+def test_the_triaxial_specimens_side_is_the_cube_at_its_measured_porosity(config):
+    particles = config["particles"]
+    largest = 2 * particles["radius_max_m"]
+    # synthetic porosities: 600 spheres at 0.40, the periodic cell's
+    cell = pd.DataFrame({"porosity_consolidated": [0.39, 0.41]})
+    side = specimen_side("yade_triaxial", cell, 600, particles) / largest
+    # 600 spheres of these classes hold 0.0618 m3 of solid: a cube of 0.103 m3, 0.469 m
+    # (the shear box's side at 600 spheres, 0.6 sides high at 0.58 solid, is 7.2 diameters)
+    assert side == pytest.approx(6.00, abs=0.01)
+    looser = specimen_side("yade_triaxial", cell + 0.05, 600, particles) / largest
+    assert looser > side
+    # the shear box keeps its own geometry, 0.6 sides high at 0.58 solid
+    assert specimen_side("liggghts_shear_box", cell, 400, particles) == pytest.approx(
+        shear_box_geometry(particles, 400)["side"])
+
+
 def _row(test, factor, c, c_half, phi, phi_half):
     """A synthetic fit (not an engine result)."""
     return {"test": test, "particles": round(400 * factor), "particle_factor": factor,
-            "box_side_largest_diameters": 6.3 * factor ** (1 / 3), "points": 9,
+            "specimen_side_largest_diameters": 6.3 * factor ** (1 / 3), "points": 9,
             "cohesion_pa": c, "cohesion_ci95_pa": c_half, "friction_angle_deg": phi,
             "friction_angle_ci95_deg": phi_half}
 
