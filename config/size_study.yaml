@@ -79,7 +79,7 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
-  start:                          # config/paper.yaml's: its round 0 is this study's factor 1
+  start:                          # where config/paper.yaml's three-specimen loop started
     friction: 0.40
     strength_scale: 19.0
 
@@ -88,13 +88,14 @@ size_study:
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. Adhesion raises the friction
-  # angle, so the friction starts low: on the quick specimens (3 seeds, 10 and 40 kPa)
-  # friction 0.1 at 15 x 1.5e-3 gave c = 6.8 +- 6.6 kPa, phi = 34 +- 8 deg.
-  friction: 0.1
+  # until the LIGGGHTS shear box gives the target's c and phi. It starts where the loop at
+  # these stresses ended (4 rounds from friction 0.1 and depth 0.02: c = 6939 +- 1969 Pa,
+  # phi = 32.0 +- 10.4 deg, measured): the adhesion and the rolling friction give this soil
+  # its friction angle, and the sliding friction went to its lower bound.
+  friction: 0.001
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.02
+  plasticity_depth: 0.017991614611406036
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.
