@@ -188,14 +188,18 @@ properties:
         default: 0.5
 
   shear_box:
-    description: Virtual direct shear box in YADE (facet box, servo-held lid).
+    description: >-
+      Virtual direct shear box (rigid frames, servo-held lid): LIGGGHTS's calibration test
+      on the bin's soil, and YADE's check of its calibrated material.
     type: object
     additionalProperties: false
     required: [specimen_particles, normal_stresses_pa, shear_velocity_m_s, max_shear_displacement]
     properties:
       specimen_particles: {type: integer, minimum: 20, maximum: 20000}
       normal_stresses_pa:
-        description: Normal stresses on the lid, one run each, strictly increasing.
+        description: >-
+          Normal stresses on the lid, strictly increasing: calibration.specimens_per_stress
+          runs each in the LIGGGHTS calibration, one each in the YADE check.
         type: array
         minItems: 1
         maxItems: 20
