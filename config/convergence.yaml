@@ -78,8 +78,8 @@ calibration:
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
   start:                          # as config/paper.yaml (the two share both calibrations)
-    friction: 0.4224
-    strength_scale: 20.31
+    friction: 0.42175997921451824
+    strength_scale: 21.638920511255552
   specimens_per_stress: 6
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction

@@ -81,15 +81,18 @@ calibration:
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
   # Where the YADE loop starts. From Table 3's own values (friction 0.3, factor 1: c ~ 0,
-  # phi 43.5 deg between walls) it needs more than 4 rounds. The walled specimens converged
-  # at friction 0.294, bond strengths x 18.8; in the periodic cell the loop with 3 specimens
-  # per stress went from friction 0.40, bonds x 19.0 to here in 3 rounds (c = 6702 +- 764 Pa,
-  # phi = 32.81 +- 2.13 deg, measured), so a calibration with more specimens starts here.
+  # phi 43.5 deg between walls) it needs more than 4 rounds. In the periodic cell the loop
+  # went from friction 0.40, bonds x 19.0 to 0.4224, x 20.31 in 3 rounds with 3 specimens per
+  # stress, and from there to here in 3 rounds with 6 (c = 6928 +- 741 Pa, phi = 32.20 +-
+  # 2.07 deg, measured). The engine is deterministic, so from here round 1 repeats that
+  # answer's runs.
   start:
-    friction: 0.4224
-    strength_scale: 20.31
-  # Six packings per stress in both engines: with three, the 95 % intervals were YADE
-  # c +- 764 Pa, phi +- 2.13 deg and LIGGGHTS +- 1505 Pa, +- 7.37 deg (tolerance 706 Pa, 1 deg).
+    friction: 0.42175997921451824
+    strength_scale: 21.638920511255552
+  # Six packings per stress in both engines. With three, the 95 % intervals were YADE
+  # c +- 764 Pa, phi +- 2.13 deg and LIGGGHTS +- 1505 Pa, +- 7.37 deg (tolerance 706 Pa,
+  # 1 deg); with six, +- 741 Pa, +- 2.07 deg and +- 1071 Pa, +- 5.45 deg: seeds 4-6 scatter
+  # more than 1-3 did, so three understated the scatter.
   specimens_per_stress: 6
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
