@@ -67,6 +67,9 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   consolidation_friction: 0.1
 
 shear_box:
+  # 6.3 largest diameters wide. Not representative of the bin's soil: at 1600 spheres (10
+  # diameters, ASTM D3080's proportions) the calibrated soil gives phi = 27.1 +- 2.6 deg
+  # against 33.0 +- 7.4 here (size study, measured; docs/physics.md)
   specimen_particles: 400
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
