@@ -67,12 +67,17 @@ def converged(result: dict, target: dict, settings: Settings) -> bool:
                 and abs(dc) <= settings.cohesion_tolerance_fraction)
 
 
+def _half_widths(result: dict, target: dict, settings: Settings) -> np.ndarray:
+    """The 95 % half-widths of phi and c on misfit's axes (deg, units of the cohesion scale)."""
+    scale = settings.cohesion_scale(target["cohesion_pa"])
+    return np.array([result["friction_angle_ci95_deg"], result["cohesion_ci95_pa"] / scale])
+
+
 def interval_within_tolerance(result: dict, target: dict, settings: Settings) -> bool:
     """Whether both 95 % intervals lie inside the tolerance around the target (False when an
     interval is unknown: two points leave none)."""
     dphi, dc = np.abs(misfit(result, target, settings))
-    scale = settings.cohesion_scale(target["cohesion_pa"])
-    half_phi, half_c = result["friction_angle_ci95_deg"], result["cohesion_ci95_pa"] / scale
+    half_phi, half_c = _half_widths(result, target, settings)
     if not (math.isfinite(half_phi) and math.isfinite(half_c)):
         return False
     return bool(dphi + half_phi <= settings.friction_angle_tolerance_deg
@@ -84,9 +89,9 @@ def specimens_for_tolerance(result: dict, target: dict, settings: Settings) -> i
     tolerance, at the scatter it has: a half-width falls as one over the root of the count.
     The t quantile falls too, so the count is an upper estimate. None when an interval is
     unknown."""
-    scale = settings.cohesion_scale(target["cohesion_pa"])
-    ratios = (result["friction_angle_ci95_deg"] / settings.friction_angle_tolerance_deg,
-              result["cohesion_ci95_pa"] / scale / settings.cohesion_tolerance_fraction)
+    half_phi, half_c = _half_widths(result, target, settings)
+    ratios = (half_phi / settings.friction_angle_tolerance_deg,
+              half_c / settings.cohesion_tolerance_fraction)
     if not all(math.isfinite(ratio) for ratio in ratios):
         return None
     return math.ceil(result["points"] * max(ratios) ** 2)
