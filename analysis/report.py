@@ -20,6 +20,7 @@ from analysis.effects import significance_words
 from analysis.rupture import DISTURBED_SPEED_FRACTION
 from analysis.study import analytic_gaps
 from analysis.summary import AGREEMENT_DEG, AGREEMENT_FRACTION
+from calibration.iteration import interval_words
 from calibration.targets import moisture_table, soil_types
 from dempipe.atomic import read_json, write_text
 from dempipe.naming import readable_number
@@ -93,12 +94,9 @@ AGREEMENT_NOTE = (
 def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
     """One engine's calibrated c and phi with their 95 % intervals, and what they mean."""
     specimens = calibration["specimens_per_fit"][engine]
-    needed = calibration[f"{engine}_specimens_for_tolerance"]
-    interval = ("the 95 % intervals lie inside the tolerance"
-                if calibration[f"{engine}_interval_within_tolerance"]
-                else "the 95 % intervals do NOT lie inside the tolerance"
-                + ("" if needed is None else
-                   f" (at this scatter about {needed} specimens would narrow them to it)"))
+    interval = "the 95 % intervals " + interval_words(
+        calibration[f"{engine}_interval_within_tolerance"],
+        calibration[f"{engine}_specimens_for_tolerance"])
     return {
         "cohesion_pa": calibration[f"{engine}_cohesion_pa"],
         "cohesion_ci95_pa": calibration[f"{engine}_cohesion_ci95_pa"],

@@ -109,6 +109,16 @@ def history_table(fits: list[dict], engine: str, sections: dict) -> pd.DataFrame
     return pd.DataFrame(rows)
 
 
+def interval_words(inside: bool, needed: int | None) -> str:
+    """Whether a calibration's 95 % intervals lie inside the tolerance, and if not, how many
+    specimens would narrow them to it (``loop.specimens_for_tolerance``)."""
+    if inside:
+        return "lie inside the tolerance"
+    return "do NOT lie inside the tolerance" + (
+        "" if needed is None
+        else f"; at this scatter about {needed} specimens would narrow them to it")
+
+
 def write_history(fit_paths, history_csv, history_md, material_path, *, engine: str,
                   target: dict, settings: Settings, sections: dict) -> dict:
     """History as CSV and Markdown, and the chosen material (best iteration) as JSON.
@@ -133,10 +143,7 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
                            f"phi = {chosen['friction_angle_deg']:.4g} +- "
                            f"{chosen['friction_angle_ci95_deg']:.2g} deg (95 % intervals of the "
                            f"fit through {chosen['points']} specimens' peaks); the intervals "
-                           + ("lie" if inside else "do NOT lie") + " inside the tolerance"
-                           + ("" if inside or needed is None else
-                              f"; at this scatter about {needed} specimens would narrow them to it")
-                           + ".\n")
+                           + interval_words(inside, needed) + ".\n")
     micro = {"friction": chosen["friction"], "strength_scale": chosen["strength_scale"]}
     material = {
         "engine": engine,
