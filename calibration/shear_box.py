@@ -61,14 +61,32 @@ def shear_box_geometry(particles: dict, count: int) -> dict:
     return {"side": side, "plane": 0.3 * side, "cloud_height": solid / (0.25 * side**2)}
 
 
-def _servo_ratio(normal_stress: float, particles: dict, stiffness: float, dt: float) -> float:
-    """LIGGGHTS's servo ratio for a 0.002 s response (see liggghts_shear_box_context)."""
+def _servo_speed(normal_stress: float, particles: dict, stiffness: float) -> tuple[float, float]:
+    """The servo's full speed in contact for a 0.002 s response, and the lid's compliance:
+    its travel per unit relative force error (see liggghts_shear_box_context)."""
     # force / stiffness = sigma * side^2 / (k * side^2 / d_max^2), independent of the side
     compliance = normal_stress * (2 * particles["radius_max_m"]) ** 2 / stiffness
     # Not slower than 0.1 m/s: a lid set down from the compaction stress to 1 kPa crept at
     # under a mm/s onto the rebounded specimen and did not reach its stress in 2 s.
-    fast_speed = max(10.0 * compliance / 0.002, 0.1)
-    return fast_speed * dt / particles["radius_min_m"]
+    return max(10.0 * compliance / 0.002, 0.1), compliance
+
+
+def _servo_ratio(normal_stress: float, particles: dict, stiffness: float, dt: float) -> float:
+    """LIGGGHTS's auto-mode servo ratio: its full speed in contact is ratio * r_min / dt."""
+    return _servo_speed(normal_stress, particles, stiffness)[0] * dt / particles["radius_min_m"]
+
+
+def _shear_servo_gains(normal_stress: float, particles: dict, stiffness: float,
+                       max_speed: float) -> tuple[float, float]:
+    """kp and ki of LIGGGHTS's PID servo (lid speed max_speed * (kp e + ki * integral of e),
+    e the relative force error), critically damped on the lid's compliance."""
+    speed, compliance = _servo_speed(normal_stress, particles, stiffness)
+    # the auto servo's speed per unit error near its target, which consolidates the specimen
+    gain = 0.1 * speed
+    # e'' + e' / tau + (integral gain / compliance) e = 0 is critically damped at this
+    # integral gain, tau = compliance / gain; a stiffer bed than estimated damps it more
+    integral_gain = gain**2 / (4.0 * compliance)
+    return gain / max_speed, integral_gain / max_speed
 
 
 COLUMN_STAND_TIME_S = 0.5  # twice the free-fall time over a quick specimen's height
@@ -102,9 +120,12 @@ def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, mo
         # The servo: the lid may cross the box side in a second before it touches; in contact
         # its speed near the target, a tenth of ratio * r_min / dt per unit relative error,
         # closes the error in about 0.002 s on a bed as stiff as one contact per particle under
-        # the lid (stiffness kn * (side / d_max)^2), many contact durations.
+        # the lid (stiffness kn * (side / d_max)^2), many contact durations. While the specimen
+        # shears, a PI servo with that proportional gain holds the force (shear_lid_*).
         "lid_max_speed": side,
         "lid_ratio": _servo_ratio(normal_stress_pa, particles, contact_cfg["normal_stiffness_n_m"], dt),
+        **dict(zip(("shear_lid_kp", "shear_lid_ki"), _shear_servo_gains(
+            normal_stress_pa, particles, contact_cfg["normal_stiffness_n_m"], side))),
         # compaction loads the contacts along their plastic (Ks) branch
         "compaction_ratio": _servo_ratio(model["compaction_stress_pa"], particles,
                                          contact_cfg["shear_stiffness_n_m"], dt),

@@ -303,15 +303,16 @@ def test_liggghts_shear_box_gives_a_coulomb_strength(tmp_path, quick):
         record = liggghts_shear_run(tmp_path / f"s{stress:g}", quick, micro, stress)
         assert record["reported"]["consolidated"] == 1
         curve = read_shear_curve(tmp_path / f"s{stress:g}" / "out" / "shear.txt")
-        # The servo holds the lid near the normal stress while the specimen shears. Below
-        # 10 kPa the specimen's dilation lifts what acts above the target (medians 1.6 kPa at
-        # 1 kPa, 5.5 kPa at 4 kPa, measured), which is why the fit takes the stress acting at
-        # each peak; the servo still keeps it under twice the target.
-        acting = curve.normal_stress_pa.median()
-        if stress >= 1e4:
-            assert acting == pytest.approx(stress, rel=0.3)
-        else:
-            assert stress <= acting < 2 * stress
+        # The PI servo holds the lid's force while the specimen dilates under it (the
+        # proportional one let the stress rise to 1.6 and 5.5 kPa at 1 and 4 kPa, measured);
+        # on the shrinking contact area the stress still rises, so the fit takes the stress
+        # acting at each peak.
+        side = read_json(tmp_path / f"s{stress:g}" / "shear_box.in.context.json")["side"]
+        force = curve.normal_stress_pa * side * (side - curve.shear_displacement_m)
+        print(f"{stress:g} Pa: lid force {force.median() / (stress * side**2):.3f} x target "
+              f"(median), {force.quantile(0.05) / (stress * side**2):.3f}-"
+              f"{force.quantile(0.95) / (stress * side**2):.3f} (5-95 %)")
+        assert force.median() == pytest.approx(stress * side**2, rel=0.05)
         rows[stress] = summarise_shear(curve, stress)
     fit = fit_shear(pd.DataFrame(list(rows.values())))
     low, *_, high = sorted(rows)

@@ -6,6 +6,7 @@ import math
 import os
 import re
 
+import numpy as np
 import pytest
 
 from calibration.materials import initial_micro, yade_material
@@ -130,6 +131,47 @@ def test_both_engines_shear_the_same_box(quick):
     assert f"DEMPIPE box_side_m {box['side']!r}" in deck
     # the lid's target force is the normal stress on the box (servo sign: negative = push down)
     assert f"target_val {-20000.0 * box['side'] ** 2!r}" in deck
+
+
+def lid_error_under_dilation(context, stress, *, stiffness_factor, lift_speed, seconds=0.2,
+                             integral=True):
+    """LIGGGHTS's PID servo law (lid speed vel_max * (kp e + ki * sum of e dt), e the relative
+    force error) on a linear bed whose dilation lifts the lid, at a speed rising to lift_speed
+    over the first 0.05 s: the relative errors, step by step. The bed is stiffness_factor
+    times as stiff as the estimate the gains assume."""
+    side, dt = context["side"], context["timestep"]
+    target = stress * side**2
+    stiffness = stiffness_factor * target / (stress * (2 * context["radius_max"]) ** 2
+                                             / context["kn"])
+    kp, ki = context["shear_lid_kp"], context["shear_lid_ki"] if integral else 0.0
+    force, total, errors = target, 0.0, []
+    for step in range(round(seconds / dt)):
+        error = 1.0 - force / target
+        total += error * dt
+        speed = context["lid_max_speed"] * (kp * error + ki * total)
+        force += stiffness * (speed - lift_speed * min(1.0, step * dt / 0.05)) * dt
+        errors.append(error)
+    return np.array(errors)
+
+
+@pytest.mark.parametrize("stress", [1000.0, 10000.0])
+def test_shear_lid_holds_its_force_while_the_specimen_lifts_it(quick, stress):
+    context = {**liggghts_shear_box_context(
+        quick["seed"], quick["particles"], quick["contact"], soil(quick), quick["shear_box"],
+        quick["fill"], stress), "radius_max": quick["particles"]["radius_max_m"]}
+    # A shearing specimen lifts the lid at up to half the shear speed (0.46 of it at 1 kPa in
+    # the 1600-sphere box, measured), reached over about a centimetre of shear; the model
+    # reaches it in 0.05 s, 1 mm at the quick speed, a harder case.
+    lift = 0.5 * quick["shear_box"]["shear_velocity_m_s"]
+    # a bed softer (the specimen's layers in series) or stiffer than the gains' estimate
+    for factor in (0.25, 1.0, 4.0):
+        errors = lid_error_under_dilation(context, stress, stiffness_factor=factor, lift_speed=lift)
+        assert np.isfinite(errors).all() and abs(errors).max() < 0.1
+        assert abs(errors[-len(errors) // 10:]).max() < 0.01
+    # proportional alone (the auto servo near its target) lags the lift by lift / gain
+    lagging = lid_error_under_dilation(context, stress, stiffness_factor=1.0, lift_speed=lift,
+                                       integral=False)
+    assert abs(lagging[-1]) > 0.1
 
 
 @pytest.mark.parametrize("deck", [fill_deck, pass_deck, densify_deck, liggghts_shear_box_deck])
