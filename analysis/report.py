@@ -155,7 +155,10 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
         {"source": "LIGGGHTS shear box (hysteresis soil)",
          **_estimate(calibration, "liggghts", "liggghts_converged")},
         {"source": "YADE shear box (check)", "cohesion_pa": calibration["shear_box_cohesion_pa"],
-         "friction_angle_deg": calibration["shear_box_friction_angle_deg"], "note": "calibrated YADE material"},
+         "cohesion_ci95_pa": calibration["shear_box_cohesion_ci95_pa"],
+         "friction_angle_deg": calibration["shear_box_friction_angle_deg"],
+         "friction_angle_ci95_deg": calibration["shear_box_friction_angle_ci95_deg"],
+         "note": "calibrated YADE material; one specimen per stress"},
     ])
     figure_html = [_figure(name, Path(path), captions[name])
                    for name, path in prefixed(inputs, FIGURE).items()]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Mapping
 
@@ -38,14 +39,22 @@ def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict) -> list[d
     """How far the other virtual tests lie from the YADE triaxial one: the YADE shear box on
     the same material (plane strain with the failure plane imposed, against the triaxial's
     axisymmetric loading) and the LIGGGHTS box on the bin's soil (calibrated separately to
-    the same target); agreed means within AGREEMENT_DEG and AGREEMENT_FRACTION of c."""
+    the same target); agreed means within AGREEMENT_DEG and AGREEMENT_FRACTION of c. Each
+    difference carries the 95 % half-width of two independent fits' (their half-widths added
+    in quadrature; c's taken as a fraction of the triaxial c)."""
     rows = []
     for name, other in (("yade_shear_box", yade_box), ("liggghts_shear_box", liggghts)):
         dphi = other["friction_angle_deg"] - yade["friction_angle_deg"]
-        dc = (other["cohesion_pa"] - yade["cohesion_pa"]) / max(abs(yade["cohesion_pa"]), 1e-9)
-        rows.append({"test": name, "friction_angle_difference_deg": dphi,
-                     "cohesion_difference_fraction": dc,
-                     "agreed": bool(abs(dphi) <= AGREEMENT_DEG and abs(dc) <= AGREEMENT_FRACTION)})
+        reference = max(abs(yade["cohesion_pa"]), 1e-9)
+        dc = (other["cohesion_pa"] - yade["cohesion_pa"]) / reference
+        rows.append({
+            "test": name, "friction_angle_difference_deg": dphi,
+            "friction_angle_difference_ci95_deg": math.hypot(other["friction_angle_ci95_deg"],
+                                                             yade["friction_angle_ci95_deg"]),
+            "cohesion_difference_fraction": dc,
+            "cohesion_difference_ci95_fraction": math.hypot(other["cohesion_ci95_pa"],
+                                                            yade["cohesion_ci95_pa"]) / reference,
+            "agreed": bool(abs(dphi) <= AGREEMENT_DEG and abs(dc) <= AGREEMENT_FRACTION)})
     return rows
 
 
@@ -94,7 +103,9 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "liggghts_soil": liggghts["liggghts"],
             # the YADE material in the YADE shear box: a check, not part of the calibration
             "shear_box_cohesion_pa": shear["cohesion_pa"],
+            "shear_box_cohesion_ci95_pa": shear["cohesion_ci95_pa"],
             "shear_box_friction_angle_deg": shear["friction_angle_deg"],
+            "shear_box_friction_angle_ci95_deg": shear["friction_angle_ci95_deg"],
             "test_agreement": virtual_test_agreement(material, liggghts, shear),
             # the shared calibration folders (results/calibrations/<engine>/<key>/) used
             "calibration_keys": {engine: os.path.basename(os.path.dirname(inputs[f"{engine}_material"]))

@@ -105,12 +105,19 @@ def test_gaps_above_thirty_percent_are_explained():
 def test_virtual_tests_agree_within_two_degrees_and_a_fifth_of_c():
     from analysis.summary import virtual_test_agreement
 
-    triaxial = {"cohesion_pa": 7000.0, "friction_angle_deg": 32.0}
-    rows = virtual_test_agreement(triaxial, {"cohesion_pa": 7900.0, "friction_angle_deg": 30.5},
-                          {"cohesion_pa": 11960.0, "friction_angle_deg": 46.6})  # synthetic
+    def fit(c, phi, c_ci, phi_ci):  # synthetic
+        return {"cohesion_pa": c, "friction_angle_deg": phi, "cohesion_ci95_pa": c_ci,
+                "friction_angle_ci95_deg": phi_ci}
+
+    triaxial = fit(7000.0, 32.0, 600.0, 2.0)
+    rows = virtual_test_agreement(triaxial, fit(7900.0, 30.5, 800.0, 1.5),
+                                  fit(11960.0, 46.6, 2000.0, 8.0))
     box, liggghts = rows
     assert box["test"] == "yade_shear_box" and not box["agreed"]
     assert box["friction_angle_difference_deg"] == pytest.approx(14.6)
     assert box["cohesion_difference_fraction"] == pytest.approx(4960 / 7000)
+    # independent fits: their half-widths add in quadrature
+    assert box["friction_angle_difference_ci95_deg"] == pytest.approx(68**0.5)
+    assert liggghts["cohesion_difference_ci95_fraction"] == pytest.approx(1000 / 7000)
     assert liggghts["agreed"]
 

@@ -64,7 +64,9 @@ def run(tmp_path):
                                material("yade", 7000.0, 32.5, True)),
         "liggghts_material": liggghts_material,
         # the YADE box reads a stronger soil than the triaxial test
-        "shear_fit": write(out / "shear_box/fit.json", {"cohesion_pa": 15080.0, "friction_angle_deg": 44.7}),
+        "shear_fit": write(out / "shear_box/fit.json", {"cohesion_pa": 15080.0, "friction_angle_deg": 44.7,
+                                                         "cohesion_ci95_pa": 27353.0,
+                                                         "friction_angle_ci95_deg": 89.6}),
         "drafts": write(out / "passes/draft.csv", pool_replicates(passes)),
     }
     write(out / "passes/passes.csv", passes)
@@ -94,6 +96,11 @@ def test_the_summary_gathers_and_derives(run):
     assert calibration["calibration_keys"] == {"yade": "0123456789ab", "liggghts": "abcdef012345"}
     agreement = {row["test"]: row for row in calibration["test_agreement"]}
     assert agreement["yade_shear_box"]["friction_angle_difference_deg"] == pytest.approx(12.2)
+    # the difference's interval: both fits' half-widths in quadrature (89.6 and 1.5 deg)
+    assert agreement["yade_shear_box"]["friction_angle_difference_ci95_deg"] == pytest.approx(89.61, abs=0.01)
+    assert agreement["liggghts_shear_box"]["cohesion_difference_ci95_fraction"] == pytest.approx(
+        900 * 2**0.5 / 7000)
+    assert calibration["shear_box_friction_angle_ci95_deg"] == 89.6
     assert not agreement["yade_shear_box"]["agreed"] and agreement["liggghts_shear_box"]["agreed"]
     # two YADE runs' engine time added up; a pass is not calibration
     assert summary["calibration_cost"] == {"yade": {"runs": 2, "engine_time_s": 120.0}}
@@ -128,6 +135,10 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "Stress &amp; strain" in page
     # a cohesion of 15 kPa beside one of 7 kPa, both plain
     assert "15080" in page and "1.508e+04" not in page
+    # the YADE box's check carries its intervals too, in the strength table's row
+    row = page[page.index("YADE shear box (check)"):]
+    row = row[:row.index("</tr>")]
+    assert "27353" in row and "89.6" in row
     assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
     assert "about 14 specimens would narrow them to it" in page
     assert "Table 2: calibration history, liggghts" in page
