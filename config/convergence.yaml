@@ -63,8 +63,8 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   boundary: periodic              # as config/paper.yaml
   consolidation_friction: 0.1
 
-shear_box:
-  specimen_particles: 400
+shear_box:                        # as config/paper.yaml
+  specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
@@ -83,15 +83,11 @@ calibration:
   specimens_per_stress: 6
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
-  # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. It starts where the loop at
-  # these stresses ended (4 rounds from friction 0.1 and depth 0.02: c = 6939 +- 1969 Pa,
-  # phi = 32.0 +- 10.4 deg, measured): the adhesion and the rolling friction give this soil
-  # its friction angle, and the sliding friction went to its lower bound.
-  friction: 0.001
+  # As config/paper.yaml: where the LIGGGHTS loop converged on the 1600-sphere box.
+  friction: 0.0737956645857485
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.017991614611406036
+  plasticity_depth: 0.019156072517368696
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.

@@ -67,10 +67,11 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   consolidation_friction: 0.1
 
 shear_box:
-  # 6.3 largest diameters wide. Not representative of the bin's soil: at 1600 spheres (10
-  # diameters, ASTM D3080's proportions) the calibrated soil gives phi = 27.1 +- 2.6 deg
-  # against 33.0 +- 7.4 here (size study, measured; docs/physics.md)
-  specimen_particles: 400
+  # 10 largest diameters wide, ASTM D3080's proportions. The box's size moves the bin's soil's
+  # phi: 38.9 +- 5.8, 32.1 +- 4.0 and 26.2 +- 3.8 deg at 400, 800 and 1600 spheres on one soil
+  # (size study, lid held by the PI servo, measured; docs/physics.md): no size tried is
+  # converged, and this is the smallest that keeps ASTM D3080's proportions.
+  specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
@@ -93,21 +94,23 @@ calibration:
     friction: 0.42175997921451824
     strength_scale: 21.638920511255552
   # Six packings per stress in both engines. With three, the 95 % intervals were YADE
-  # c +- 764 Pa, phi +- 2.13 deg and LIGGGHTS +- 1505 Pa, +- 7.37 deg (tolerance 706 Pa,
-  # 1 deg); with six, +- 741 Pa, +- 2.07 deg and +- 1071 Pa, +- 5.45 deg: seeds 4-6 scatter
-  # more than 1-3 did, so three understated the scatter.
+  # c +- 764 Pa, phi +- 2.13 deg and LIGGGHTS (400-sphere box) +- 1505 Pa, +- 7.37 deg
+  # (tolerance 706 Pa, 1 deg); with six, +- 741 Pa, +- 2.07 deg and +- 1071 Pa, +- 5.45 deg:
+  # seeds 4-6 scatter more than 1-3 did, so three understated the scatter. The 1600-sphere
+  # box with six: +- 491 Pa, +- 2.83 deg.
   specimens_per_stress: 6
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. It starts where the loop at
-  # these stresses ended (4 rounds from friction 0.1 and depth 0.02: c = 6939 +- 1969 Pa,
-  # phi = 32.0 +- 10.4 deg, measured): the adhesion and the rolling friction give this soil
-  # its friction angle, and the sliding friction went to its lower bound.
-  friction: 0.001
+  # until the LIGGGHTS shear box gives the target's c and phi. On the 1600-sphere box it
+  # converged here in one round (c = 7049 +- 491 Pa, phi = 32.73 +- 2.83 deg, 18 specimens,
+  # measured). The point came from a three-specimen try on that box with the proportional lid
+  # (friction 0.001 -> 0.062 -> 0.074, depth x 1.16 -> x 1.065); on the 400-sphere box the
+  # loop had sent the friction to its lower bound (0.001, depth 0.018).
+  friction: 0.0737956645857485
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.017991614611406036
+  plasticity_depth: 0.019156072517368696
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.
