@@ -257,8 +257,8 @@ NO_PEAK_END = 0.1
 def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float) -> dict:
     """Peak shear stress, the normal stress acting then, and where the peak came.
     ``peak_at_end``: the smoothed curve has no peak before the test's limit displacement,
-    so the largest stress is the one at the limit, the failure that ASTM D3080 takes when
-    there is no peak (at 10 % of the box side)."""
+    so the largest stress is the one at the limit: failure read at a stated displacement,
+    the usual rule when a test shows no peak."""
     peak = curve.tau_pa.idxmax()
     smoothed = curve.tau_pa.rolling(max(1, round(NO_PEAK_SMOOTHING * len(curve))), center=True,
                                     min_periods=1).mean()

@@ -87,11 +87,9 @@ size_study:
   particle_factors: [0.5, 1, 2]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
-  # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. It starts where the loop at
-  # these stresses ended (4 rounds from friction 0.1 and depth 0.02: c = 6939 +- 1969 Pa,
-  # phi = 32.0 +- 10.4 deg, measured): the adhesion and the rolling friction give this soil
-  # its friction angle, and the sliding friction went to its lower bound.
+  # The soil config/paper.yaml calibrated on its 400-sphere box (before 2ab2073, where a
+  # 4-round loop from friction 0.1 and depth 0.02 ended): the LIGGGHTS size study in
+  # docs/physics.md (400, 800 and 1600 spheres, both lid servos) is of this soil.
   friction: 0.001
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.

@@ -322,12 +322,14 @@ def test_liggghts_shear_box_gives_a_coulomb_strength(tmp_path, quick):
 
 
 def test_liggghts_shear_box_lid_consolidates_a_paper_size_specimen(tmp_path):
-    # With the lid servo present during deposition, the paper's specimen (400 spheres of
-    # 23-39 mm) met the lid while falling and the lid shot through it to z = -2084 m.
+    # With the lid servo present during deposition, the paper's specimen (then 400 spheres
+    # of 23-39 mm; 1600 now) met the lid while falling and the lid shot through it to
+    # z = -2084 m.
     paper = load_config(ROOT / "config" / "paper.yaml")
     config = small(paper, shear_box={"max_shear_displacement": 0.01})
     record = liggghts_shear_run(tmp_path, config, initial_micro(paper["liggghts_soil"]), 20000.0)
-    assert record["reported"]["consolidated"] == 1 and record["particles"] == 400
+    assert record["reported"]["consolidated"] == 1
+    assert record["particles"] == paper["shear_box"]["specimen_particles"]
     curve = read_shear_curve(tmp_path / "out" / "shear.txt")
     assert curve.normal_stress_pa.median() == pytest.approx(20000.0, rel=0.3)
     # the lid rests on the specimen: above the shear plane, below the frames' top
