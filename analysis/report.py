@@ -84,8 +84,8 @@ AGREEMENT_NOTE = (
     f"Differences from the YADE triaxial test (agreed: within {AGREEMENT_DEG:g} deg and "
     f"{100 * AGREEMENT_FRACTION:g} % of c). The YADE "
     "shear box tests the same material in plane strain on a plane it imposes, where the "
-    "triaxial specimen chooses its own under axisymmetric loading, and its specimen is 6 "
-    "largest diameters wide between rigid frames: a box reads a higher phi than a triaxial "
+    "triaxial specimen chooses its own under axisymmetric loading, and its specimen lies "
+    "between rigid frames: a box reads a higher phi than a triaxial "
     "test on dense packings, and a steeper line meets the axis lower, so its c differs too. "
     "The LIGGGHTS box tests the bin's soil, another contact model calibrated to the "
     "same target; its difference is that of the two calibrations' outcomes.")
@@ -159,7 +159,8 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
          "friction_angle_deg": calibration["shear_box_friction_angle_deg"],
          "friction_angle_ci95_deg": calibration["shear_box_friction_angle_ci95_deg"],
          "note": "calibrated YADE material; one specimen per stress"},
-    ])
+    ], columns=["source", "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",
+                "friction_angle_ci95_deg", "note"])
     figure_html = [_figure(name, Path(path), captions[name])
                    for name, path in prefixed(inputs, FIGURE).items()]
     if fit["fitted"]:
@@ -184,7 +185,9 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
     performance = pd.DataFrame([{"stage": stage, **entry} for stage, entry in summary["performance"].items()])
     sections = [
         _section("Strength: target and both engines", _table(strengths),
-                 _table(pd.DataFrame(calibration["test_agreement"])),
+                 _table(pd.DataFrame(calibration["test_agreement"], columns=[
+                     "test", "friction_angle_difference_deg", "friction_angle_difference_ci95_deg",
+                     "cohesion_difference_fraction", "cohesion_difference_ci95_fraction", "agreed"])),
                  _note(AGREEMENT_NOTE)),
         _section("Figures", *figure_html),
         *([_size_study(summary["size_study"], size_study_table)] if size_study_table else []),

@@ -4,6 +4,7 @@ by the test (draft rows made up, the study tables by the toolkit's own writers f
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pandas as pd
@@ -135,6 +136,13 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "Stress &amp; strain" in page
     # a cohesion of 15 kPa beside one of 7 kPa, both plain
     assert "15080" in page and "1.508e+04" not in page
+    # each estimate stands beside its interval, in the strength table and the agreement's
+    headers = re.findall(r"<th>([a-z0-9_]+)</th>", page)
+    for estimate in ("cohesion_pa", "friction_angle_deg", "friction_angle_difference_deg",
+                     "cohesion_difference_fraction"):
+        interval = estimate.replace("_pa", "_ci95_pa").replace("_deg", "_ci95_deg").replace(
+            "_fraction", "_ci95_fraction")
+        assert headers[headers.index(estimate) + 1] == interval
     # the YADE box's check carries its intervals too, in the strength table's row
     row = page[page.index("YADE shear box (check)"):]
     row = row[:row.index("</tr>")]
