@@ -124,6 +124,7 @@ def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, mo
         # shears, a PI servo with that proportional gain holds the force (shear_lid_*).
         "lid_max_speed": side,
         "lid_ratio": _servo_ratio(normal_stress_pa, particles, contact_cfg["normal_stiffness_n_m"], dt),
+        "shear_lid_servo": shear_box["lid_servo"],
         **dict(zip(("shear_lid_kp", "shear_lid_ki"), _shear_servo_gains(
             normal_stress_pa, particles, contact_cfg["normal_stiffness_n_m"], side))),
         # compaction loads the contacts along their plastic (Ks) branch

@@ -59,6 +59,10 @@ shear_box:
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.02
   max_shear_displacement: 0.1
+  # The proportional lid: with the PI lid this 300-sphere box read phi = 24.8-40.0 deg at
+  # the soil of lowest friction (+- 10-13 deg) and 4 rounds did not converge, measured; an
+  # 800-sphere box was not tried to the end. The paper config uses the PI lid.
+  lid_servo: auto
 
 calibration:
   target:

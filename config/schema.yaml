@@ -210,6 +210,15 @@ properties:
         type: number
         minimum: 0.01
         maximum: 0.3
+      lid_servo:
+        description: >-
+          How the LIGGGHTS lid holds the normal force while the specimen shears: pi, a
+          proportional-integral servo that holds it as the specimen dilates; auto, LIGGGHTS's
+          proportional servo that consolidated the specimen, which lags a dilating specimen
+          and lets the stress on the lid grow (to 1.5-2 times the target, measured).
+        type: string
+        enum: [pi, auto]
+        default: pi
 
   calibration:
     description: >-

@@ -298,9 +298,10 @@ def test_compacted_cohesive_soil_stands_as_a_column_the_same_soil_without_adhesi
 
 def test_liggghts_shear_box_gives_a_coulomb_strength(tmp_path, quick):
     micro = initial_micro(quick["liggghts_soil"])
+    config = small(quick, shear_box={"lid_servo": "pi"})
     rows = {}
     for stress in quick["shear_box"]["normal_stresses_pa"]:
-        record = liggghts_shear_run(tmp_path / f"s{stress:g}", quick, micro, stress)
+        record = liggghts_shear_run(tmp_path / f"s{stress:g}", config, micro, stress)
         assert record["reported"]["consolidated"] == 1
         curve = read_shear_curve(tmp_path / f"s{stress:g}" / "out" / "shear.txt")
         # The PI servo holds the lid's force while the specimen dilates under it (the
