@@ -117,7 +117,7 @@ def plot_draft_vs_rake(drafts_path, analytic_path, out, *, depth: float, referen
     analytic = reference_rows(pd.read_csv(analytic_path), reference)
     drafts = drafts[np.isclose(drafts.depth_m, depth)]
     analytic = analytic[np.isclose(analytic.depth_m, depth)].drop_duplicates("rake_deg").sort_values("rake_deg")
-    fig, ax = plt.subplots(figsize=(8, 5))
+    fig, ax = plt.subplots(figsize=(11, 5))
     speeds = sorted(drafts.speed_m_s.unique())
     for speed, colour in zip(speeds, plt.cm.viridis(np.linspace(0, 0.85, max(1, len(speeds))))):
         rows = drafts[drafts.speed_m_s == speed].sort_values("rake_deg")
@@ -133,7 +133,8 @@ def plot_draft_vs_rake(drafts_path, analytic_path, out, *, depth: float, referen
                     label=f"Godwin tine + wings, {name}")
     ax.set(xlabel="rake angle (deg)", ylabel="draft force (N)",
            title=f"Draft against rake angle at {depth:g} m depth{_at(reference)}")
-    ax.legend(fontsize=8)
+    # eleven entries: inside the axes they covered the highest speed's curve (paper case)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     write_figure(fig, out)
 
 
