@@ -65,7 +65,7 @@ triaxial:
   consolidation_friction: 0.1
 
 shear_box:
-  specimen_particles: 400
+  specimen_particles: 1600        # as config/paper.yaml: 10 largest diameters wide (ASTM D3080)
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
@@ -78,6 +78,7 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
+  specimens_per_stress: 6         # as config/paper.yaml
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
