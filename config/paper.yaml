@@ -68,9 +68,10 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
 
 shear_box:
   # 10 largest diameters wide, ASTM D3080's proportions. The box's size moves the bin's soil's
-  # phi: 38.9 +- 5.8, 32.1 +- 4.0 and 26.2 +- 3.8 deg at 400, 800 and 1600 spheres on one soil
-  # (size study, lid held by the PI servo, measured; docs/physics.md): no size tried is
-  # converged, and this is the smallest that keeps ASTM D3080's proportions.
+  # phi: on this config's soil 36.2 +- 6.4, 33.2 +- 5.1 and 31.0 +- 3.8 deg at 800, 1600 and
+  # 3200 spheres, c 7226, 6923 and 6819 Pa (config/size_study.yaml, three specimens per
+  # stress, measured; docs/physics.md): c is size-converged in estimate, phi is not, and this
+  # is the smallest box that keeps ASTM D3080's proportions.
   specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01

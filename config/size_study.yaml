@@ -1,5 +1,7 @@
-# Representative specimens: the paper's soil and virtual tests (config/paper.yaml), each test
-# also at half and twice its particles (size_study), and one pass, the validation condition.
+# Representative specimens: the paper's virtual tests and LIGGGHTS soil (config/paper.yaml), each
+# test also at half and twice its particles (size_study), and one pass, the validation
+# condition. The YADE tests start from the paper config's earlier start (friction 0.40, bonds
+# x 19), the soil docs/physics.md's YADE size study measured.
 # Results land in results/size_study/; `make size-study` runs the size study alone.
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
@@ -66,7 +68,10 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   consolidation_friction: 0.1
 
 shear_box:
-  specimen_particles: 400
+  # config/paper.yaml's box (10 largest diameters wide), so the study runs 800, 1600 and 3200:
+  # c = 7226, 6923, 6819 Pa and phi = 36.2, 33.2, 31.0 deg (+- 3.8-6.4) on the soil below,
+  # measured (the LIGGGHTS test alone: 27 runs, 43.6 min on 2 cores)
+  specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
@@ -87,13 +92,11 @@ size_study:
   particle_factors: [0.5, 1, 2]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
-  # The soil config/paper.yaml calibrated on its 400-sphere box (before 2ab2073, where a
-  # 4-round loop from friction 0.1 and depth 0.02 ended): the LIGGGHTS size study in
-  # docs/physics.md (400, 800 and 1600 spheres, both lid servos) is of this soil.
-  friction: 0.001
+  # The soil config/paper.yaml calibrated on its 1600-sphere box (2ab2073).
+  friction: 0.0737956645857485
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.017991614611406036
+  plasticity_depth: 0.019156072517368696
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.

@@ -32,7 +32,7 @@ def test_the_configs_own_size_shares_its_runs_with_the_calibration(config):
 
 def test_counts_are_multiples_of_each_tests_specimen(config):
     assert particle_counts(config, "yade_triaxial") == [300, 600, 1200]
-    assert particle_counts(config, "yade_shear_box") == [200, 400, 800]
+    assert particle_counts(config, "yade_shear_box") == [800, 1600, 3200]
     assert particle_counts({**config, "size_study": {"particle_factors": []}}, "yade_triaxial") == []
 
 
