@@ -253,23 +253,37 @@ def read_shear_curve(path) -> pd.DataFrame:
 # fraction of the shear displacement: no peak, the stress still rose when the test stopped.
 NO_PEAK_SMOOTHING = 0.1
 NO_PEAK_END = 0.1
+# Each engine's box: the fraction of a curve's records its strength is read over (a centred
+# moving mean; 0 reads the largest record). The LIGGGHTS soil's curve has no brittle peak: it
+# rises with swings of several per cent from record to record, force chains forming and
+# failing, and its largest record lies 9.0, 6.1 and 4.2 % above the 10 % mean at 800, 1600
+# and 3200 spheres (27 curves, measured): noise, which shrinks as the box grows and made c
+# fall with size. The YADE bonded specimen's peak is its bonds breaking within 3-5 mm of
+# shear, about one such window, which would erase it: read as recorded.
+STRENGTH_WINDOW = {"yade": 0.0, "liggghts": 0.1}
 
 
-def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float) -> dict:
-    """Peak shear stress, the normal stress acting then, and where the peak came.
+def _moving_mean(values, fraction: float):
+    return values.rolling(max(1, round(fraction * len(values))), center=True,
+                          min_periods=1).mean()
+
+
+def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float,
+                    window_fraction: float) -> dict:
+    """Peak shear stress of the curve averaged over ``window_fraction`` of its records
+    (``STRENGTH_WINDOW``), the normal stress acting then, and where the peak came.
     ``peak_at_end``: the smoothed curve has no peak before the test's limit displacement,
     so the largest stress is the one at the limit: failure read at a stated displacement,
     the usual rule when a test shows no peak."""
-    peak = curve.tau_pa.idxmax()
-    smoothed = curve.tau_pa.rolling(max(1, round(NO_PEAK_SMOOTHING * len(curve))), center=True,
-                                    min_periods=1).mean()
+    read = _moving_mean(curve[["tau_pa", "normal_stress_pa"]], window_fraction)
+    peak = read.tau_pa.idxmax()
     displacement = curve.shear_displacement_m
     summary = {
         "applied_normal_stress_pa": applied_normal_stress,
-        "peak_tau_pa": float(curve.tau_pa[peak]),
-        "normal_stress_at_peak_pa": float(curve.normal_stress_pa[peak]),
+        "peak_tau_pa": float(read.tau_pa[peak]),
+        "normal_stress_at_peak_pa": float(read.normal_stress_pa[peak]),
         "shear_displacement_at_peak_m": float(displacement[peak]),
-        "peak_at_end": bool(displacement[smoothed.idxmax()]
+        "peak_at_end": bool(displacement[_moving_mean(curve.tau_pa, NO_PEAK_SMOOTHING).idxmax()]
                               >= (1.0 - NO_PEAK_END) * float(displacement.max())),
         "max_normal_displacement_m": float(curve.normal_displacement_m.max()),
     }
@@ -279,10 +293,11 @@ def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float) -> dict:
     return summary
 
 
-def shear_strength_table(runs) -> pd.DataFrame:
-    """One row per run, ``runs`` being (applied normal stress, curve path) pairs (several
-    specimens may share a stress), sorted by the stress."""
-    rows = [summarise_shear(read_shear_curve(path), stress) for stress, path in runs]
+def shear_strength_table(runs, engine: str) -> pd.DataFrame:
+    """One row per run of ``engine``'s box, ``runs`` being (applied normal stress, curve path)
+    pairs (several specimens may share a stress), sorted by the stress."""
+    rows = [summarise_shear(read_shear_curve(path), stress, STRENGTH_WINDOW[engine])
+            for stress, path in runs]
     return pd.DataFrame(rows).sort_values("applied_normal_stress_pa", ignore_index=True,
                                           kind="stable")
 
@@ -292,8 +307,8 @@ def fit_shear(table: pd.DataFrame):
     return fit_coulomb(table.normal_stress_at_peak_pa, table.peak_tau_pa)
 
 
-def tabulate_shear(runs, table_path, fit_path=None) -> dict:
-    table = shear_strength_table(runs)
+def tabulate_shear(runs, table_path, fit_path=None, *, engine: str) -> dict:
+    table = shear_strength_table(runs, engine)
     write_csv(table_path, table)
     fit = fit_shear(table).as_dict()
     if fit_path is not None:

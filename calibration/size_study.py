@@ -32,7 +32,7 @@ def strength_table(test: str, runs: list[tuple[float, str]]) -> pd.DataFrame:
     run's summary.json or a shear curve."""
     if TESTS[test][1] == "triaxial":
         return runs_table([path for _, path in runs])
-    return shear_strength_table(runs)
+    return shear_strength_table(runs, TESTS[test][0])
 
 
 def specimen_side(test: str, table: pd.DataFrame, particles: int, particle_dict: dict) -> float:

@@ -11,8 +11,9 @@ import pytest
 from analysis.draft import read_force_series, write_pass_draft
 from calibration.materials import initial_micro, yade_material
 from calibration.mohr import fit_envelope
-from calibration.shear_box import (fit_shear, read_shear_curve, render_liggghts_shear_box,
-                                   shear_box_context, summarise_shear)
+from calibration.shear_box import (STRENGTH_WINDOW, fit_shear, read_shear_curve,
+                                   render_liggghts_shear_box, shear_box_context,
+                                   summarise_shear)
 from calibration.triaxial import read_curve, summarise_curve, triaxial_context
 from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, write_json
@@ -200,7 +201,7 @@ def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_materia
                            log_path=folder / "run.log", provenance_path=folder / "prov.json",
                            seed=config["seed"], time_limit_s=300)
         curve = read_shear_curve(folder / "shear.csv")
-        summary = summarise_shear(curve, stress)
+        summary = summarise_shear(curve, stress, STRENGTH_WINDOW["yade"])
         # the servo holds the lid's force: normal stress on the shrinking area stays near target
         assert curve.normal_stress_pa.median() == pytest.approx(stress, rel=0.15)
         assert summary["bonds_final"] < summary["bonds_initial"] == record["reported"]["bonds_initial"]
@@ -314,7 +315,7 @@ def test_liggghts_shear_box_gives_a_coulomb_strength(tmp_path, quick):
               f"(median), {force.quantile(0.05) / (stress * side**2):.3f}-"
               f"{force.quantile(0.95) / (stress * side**2):.3f} (5-95 %)")
         assert force.median() == pytest.approx(stress * side**2, rel=0.05)
-        rows[stress] = summarise_shear(curve, stress)
+        rows[stress] = summarise_shear(curve, stress, STRENGTH_WINDOW["liggghts"])
     fit = fit_shear(pd.DataFrame(list(rows.values())))
     low, *_, high = sorted(rows)
     assert 0 < rows[low]["peak_tau_pa"] < rows[high]["peak_tau_pa"]

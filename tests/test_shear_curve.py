@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from calibration.iteration import history_table
-from calibration.shear_box import summarise_shear
+from calibration.shear_box import STRENGTH_WINDOW, summarise_shear
 
 
 def synthetic_curve(tau):
@@ -17,10 +18,31 @@ def synthetic_curve(tau):
 
 
 def test_a_curve_still_rising_at_the_limit_has_no_peak():
-    rising = summarise_shear(synthetic_curve(np.linspace(0, 9000, 101)), 4000.0)
+    rising = summarise_shear(synthetic_curve(np.linspace(0, 9000, 101)), 4000.0, 0.0)
     assert rising["peak_at_end"] and rising["peak_tau_pa"] == 9000.0
-    peaked = summarise_shear(synthetic_curve(9000 * np.sin(np.linspace(0, 2.5, 101))), 4000.0)
+    peaked = summarise_shear(synthetic_curve(9000 * np.sin(np.linspace(0, 2.5, 101))), 4000.0,
+                             0.0)
     assert not peaked["peak_at_end"] and peaked["shear_displacement_at_peak_m"] < 0.04
+
+
+def test_the_liggghts_reading_is_not_lifted_by_record_to_record_noise():
+    # synthetic: a rising curve as the LIGGGHTS box draws it (200 records, swings of 5 %)
+    clean = 9000.0 * (1.0 - np.exp(-np.linspace(0.0, 4.0, 200)))
+    noisy = clean + np.random.default_rng(1).normal(0.0, 450.0, clean.size)
+    window = STRENGTH_WINDOW["liggghts"]
+    truth = summarise_shear(synthetic_curve(clean), 4000.0, window)["peak_tau_pa"]
+    read = summarise_shear(synthetic_curve(noisy), 4000.0, window)
+    assert read["peak_tau_pa"] == pytest.approx(truth, rel=0.03)
+    # the largest record would be the noise's maximum, several per cent high
+    assert summarise_shear(synthetic_curve(noisy), 4000.0, 0.0)["peak_tau_pa"] > 1.05 * truth
+
+
+def test_the_yade_reading_keeps_a_brittle_peak():
+    # synthetic: bonds breaking within a few records, then a residual plateau
+    records = np.arange(200)
+    tau = 4000.0 + 6000.0 * np.exp(-0.5 * ((records - 20) / 3.0) ** 2)
+    assert summarise_shear(synthetic_curve(tau), 4000.0,
+                           STRENGTH_WINDOW["yade"])["peak_tau_pa"] == pytest.approx(10000.0)
 
 
 def test_the_history_counts_the_specimens_without_a_peak(quick):

@@ -116,7 +116,7 @@ rule liggghts_shear_strength:
     log:
         f"{OUT}/logs/liggghts_shear_strength/iter{{iteration}}.log",
     run:
-        logged(log[0], rule, tabulate_shear, [(PLAN.specimens["liggghts"][name]["stress"], input[name]) for name in PLAN.specimens["liggghts"]], output.table)
+        logged(log[0], rule, tabulate_shear, [(PLAN.specimens["liggghts"][name]["stress"], input[name]) for name in PLAN.specimens["liggghts"]], output.table, engine="liggghts")
 
 
 checkpoint calibration_fit:

@@ -43,4 +43,5 @@ rule shear_box_fit:
             [(PLAN.normal_stresses[name], input[name]) for name in PLAN.normal_stresses],
             output.table,
             output.fit,
+            engine="yade",
         )
