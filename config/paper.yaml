@@ -68,8 +68,8 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
 
 shear_box:
   # 10 largest diameters wide, ASTM D3080's proportions. The box's size moves the bin's soil's
-  # phi: on this config's soil 36.2 +- 6.4, 33.2 +- 5.1 and 31.0 +- 3.8 deg at 800, 1600 and
-  # 3200 spheres, c 7226, 6923 and 6819 Pa (config/size_study.yaml, three specimens per
+  # phi: on this config's soil 35.5 +- 6.6, 33.9 +- 4.4 and 30.3 +- 3.5 deg at 800, 1600 and
+  # 3200 spheres, c 6463, 6302 and 6517 Pa (config/size_study.yaml, three specimens per
   # stress, measured; docs/physics.md): c is size-converged in estimate, phi is not, and this
   # is the smallest box that keeps ASTM D3080's proportions.
   specimen_particles: 1600
@@ -98,13 +98,14 @@ calibration:
   # c +- 764 Pa, phi +- 2.13 deg and LIGGGHTS (400-sphere box) +- 1505 Pa, +- 7.37 deg
   # (tolerance 706 Pa, 1 deg); with six, +- 741 Pa, +- 2.07 deg and +- 1071 Pa, +- 5.45 deg:
   # seeds 4-6 scatter more than 1-3 did, so three understated the scatter. The 1600-sphere
-  # box with six: +- 491 Pa, +- 2.83 deg.
+  # box with six: +- 452 Pa, +- 2.63 deg.
   specimens_per_stress: 6
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
   # until the LIGGGHTS shear box gives the target's c and phi. On the 1600-sphere box it
-  # converged here in one round (c = 7049 +- 491 Pa, phi = 32.73 +- 2.83 deg, 18 specimens,
+  # converged here in one round (c = 6486 +- 452 Pa, phi = 32.62 +- 2.63 deg, 18 specimens,
+  # each read from its curve's 10 % moving mean; 7049 Pa, 32.73 deg from the largest records;
   # measured). The point came from a three-specimen try on that box with the proportional lid
   # (friction 0.001 -> 0.062 -> 0.074, depth x 1.16 -> x 1.065); on the 400-sphere box the
   # loop had sent the friction to its lower bound (0.001, depth 0.018).
