@@ -21,6 +21,7 @@ from analysis.rupture import DISTURBED_SPEED_FRACTION
 from analysis.study import analytic_gaps
 from analysis.summary import AGREEMENT_DEG, AGREEMENT_FRACTION
 from calibration.iteration import interval_words
+from calibration.shear_box import STRENGTH_WINDOW
 from calibration.targets import moisture_table, soil_types
 from dempipe.atomic import read_json, write_text
 from dempipe.naming import readable_number
@@ -91,6 +92,14 @@ AGREEMENT_NOTE = (
     "same target; its difference is that of the two calibrations' outcomes.")
 
 
+# how each engine's calibration test reads a specimen's strength (calibration.shear_box)
+STRENGTH_READING = {
+    "yade": "peak sigma1",
+    "liggghts": f"peaks of their shear curves' moving means over {STRENGTH_WINDOW['liggghts']:.0%}"
+                " of the records",
+}
+
+
 def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
     """One engine's calibrated c and phi with their 95 % intervals, and what they mean."""
     specimens = calibration["specimens_per_fit"][engine]
@@ -103,7 +112,7 @@ def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
         "friction_angle_deg": calibration[f"{engine}_friction_angle_deg"],
         "friction_angle_ci95_deg": calibration[f"{engine}_friction_angle_ci95_deg"],
         "note": ("converged" if calibration[converged_key] else "NOT converged: closest iteration")
-                + f"; fit through {specimens} specimens' peaks; {interval}",
+                + f"; fit through {specimens} specimens' {STRENGTH_READING[engine]}; {interval}",
     }
 
 

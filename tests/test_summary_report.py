@@ -152,6 +152,9 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "Table 2: calibration history, liggghts" in page
     # how the YADE specimens were held is part of how their c and phi were measured
     assert "YADE triaxial (bonded, periodic cell)" in page
+    # and how each engine's specimens' strengths were read
+    row = page[page.index("LIGGGHTS shear box (hysteresis soil)"):]
+    assert "moving means over 10% of the records" in row[:row.index("</tr>")]
 
 
 def test_measured_drafts_are_merged_on_the_conditions_both_have(tmp_path):
