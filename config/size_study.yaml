@@ -3,6 +3,8 @@
 # condition. The YADE tests start from the paper config's earlier start (friction 0.40, bonds
 # x 19), the soil docs/physics.md's YADE size study measured.
 # Results land in results/size_study/; `make size-study` runs the size study alone.
+# Measured at f253f6a (docs/physics.md, "The whole size study"): 71.9 min on 2 cores for the
+# YADE parts, the LIGGGHTS boxes reused from an earlier 43.6-min run.
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
 
