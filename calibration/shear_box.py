@@ -259,8 +259,9 @@ NO_PEAK_END = 0.1
 # failing, and its largest record lies 9.0, 6.1 and 4.2 % above the 10 % mean at 800, 1600
 # and 3200 spheres (27 curves, measured): noise, which shrinks as the box grows and made c
 # fall with size. The YADE bonded specimen's peak is its bonds breaking within 3-5 mm of
-# shear, about one such window, which would erase it: read as recorded.
-STRENGTH_WINDOW = {"yade": 0.0, "liggghts": 0.1}
+# shear, about one such window, which would erase it: read as recorded. The LIGGGHTS window
+# is the no-peak rule's, so a curve's peak and whether it has one come from the same curve.
+STRENGTH_WINDOW = {"yade": 0.0, "liggghts": NO_PEAK_SMOOTHING}
 
 
 def _moving_mean(values, fraction: float):
