@@ -160,7 +160,8 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
     size_study_table = inputs.get("size_study_table")
     strengths = pd.DataFrame([
         {"source": "target", "cohesion_pa": calibration["target_cohesion_pa"],
-         "friction_angle_deg": calibration["target_friction_angle_deg"], "note": calibration["target_source"]},
+         "friction_angle_deg": calibration["target_friction_angle_deg"],
+         "note": f"{calibration['target_source']}; converged means {calibration['converged_means']}"},
         {"source": f"YADE triaxial (bonded, {BOUNDARY_WORDS[calibration['yade_triaxial_boundary']]})",
          **_estimate(calibration, "yade", "converged")},
         {"source": "LIGGGHTS shear box (hysteresis soil)",

@@ -79,6 +79,9 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "target_cohesion_pa": material["target"]["cohesion_pa"],
             "target_friction_angle_deg": material["target"]["friction_angle_deg"],
             "target_source": material["target"]["source"],
+            "target_cohesion_tolerance_pa": material["cohesion_tolerance_pa"],
+            "target_friction_angle_tolerance_deg": material["friction_angle_tolerance_deg"],
+            "converged_means": material["converged_means"],
             "yade_cohesion_pa": material["cohesion_pa"],
             "yade_friction_angle_deg": material["friction_angle_deg"],
             # 95 % intervals of the pooled fit through every specimen's peak

@@ -135,7 +135,7 @@ def plot_size_study(table_path, out, *, target: dict, settings) -> None:
     (factor 1) is drawn filled."""
     plt = pyplot()
     table = pd.read_csv(table_path)
-    c_tol = settings.cohesion_tolerance_fraction * settings.cohesion_scale(target["cohesion_pa"])
+    c_tol = settings.cohesion_tolerance_pa(target["cohesion_pa"])
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     panels = ((axes[0], "cohesion_pa", "cohesion_ci95_pa", 1e-3, target["cohesion_pa"], c_tol,
                "cohesion c (kPa)"),

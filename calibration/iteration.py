@@ -133,7 +133,8 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
     needed = specimens_for_tolerance(chosen, target, settings)
     write_text(history_md, f"# {engine} calibration history ({VIRTUAL_TESTS[engine]} test; "
                            f"target: c = {target['cohesion_pa']:.4g} Pa, "
-                           f"phi = {target['friction_angle_deg']:.4g} deg; {target['source']})\n\n"
+                           f"phi = {target['friction_angle_deg']:.4g} deg; {target['source']}; "
+                           f"converged: {settings.tolerance_words(target['cohesion_pa'])})\n\n"
                            + table.map(lambda v: readable_number(v) if isinstance(v, float) else v)
                            .to_markdown(index=False, disable_numparse=True) + "\n"
                            + f"\nChosen: iteration {chosen['iteration']}"
@@ -152,6 +153,10 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
         "iterations": len(fits),
         "chosen_iteration": chosen["iteration"],
         "target": target,
+        # what converged means: |c - target| and |phi - target| at most these
+        "cohesion_tolerance_pa": settings.cohesion_tolerance_pa(target["cohesion_pa"]),
+        "friction_angle_tolerance_deg": settings.friction_angle_tolerance_deg,
+        "converged_means": settings.tolerance_words(target["cohesion_pa"]),
         "cohesion_pa": chosen["cohesion_pa"],
         "friction_angle_deg": chosen["friction_angle_deg"],
         "cohesion_ci95_pa": chosen["cohesion_ci95_pa"],

@@ -36,7 +36,9 @@ class Settings:
     friction_max: float
     strength_scale_min: float
     strength_scale_max: float
-    # c within this of a zero-cohesion target counts as matched (10 % of nothing is nothing)
+    # The least cohesion tolerance: 10 % of nothing is nothing, and a pooled fit through 18
+    # specimens resolves c to about +- 450-750 Pa (the paper soil's two engines, measured), so
+    # a target below 5 kPa is matched within this many pascals, not within its fraction.
     cohesion_floor_pa: float = 500.0
 
     @classmethod
@@ -52,6 +54,19 @@ class Settings:
 
     def cohesion_scale(self, target_cohesion: float) -> float:
         return max(target_cohesion, self.cohesion_floor_pa / self.cohesion_tolerance_fraction)
+
+    def cohesion_tolerance_pa(self, target_cohesion: float) -> float:
+        """How far from the target a calibrated c may lie and count as matched."""
+        return self.cohesion_tolerance_fraction * self.cohesion_scale(target_cohesion)
+
+    def tolerance_words(self, target_cohesion: float) -> str:
+        """What converged means for this target, in the units a researcher checks."""
+        fraction = f"{100 * self.cohesion_tolerance_fraction:g} % of c"
+        tolerance = self.cohesion_tolerance_pa(target_cohesion)
+        rule = (fraction if tolerance > self.cohesion_floor_pa
+                else f"the {self.cohesion_floor_pa:g} Pa floor, not {fraction}")
+        return (f"c within +- {tolerance:.4g} Pa ({rule}) and phi within "
+                f"+- {self.friction_angle_tolerance_deg:g} deg")
 
 
 def misfit(result: dict, target: dict, settings: Settings) -> np.ndarray:

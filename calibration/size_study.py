@@ -101,9 +101,9 @@ def write_size_study(fit_paths, table_path, summary_path, *, target: dict, setti
         "micro_parameters": "iteration 0 (the config's starting values)",
         "target_cohesion_pa": target["cohesion_pa"],
         "target_friction_angle_deg": target["friction_angle_deg"],
-        "tests": verdicts(table, cohesion_tolerance_pa=settings.cohesion_tolerance_fraction
-                          * settings.cohesion_scale(target["cohesion_pa"]),
-                          friction_angle_tolerance_deg=settings.friction_angle_tolerance_deg),
+        "tests": verdicts(
+            table, cohesion_tolerance_pa=settings.cohesion_tolerance_pa(target["cohesion_pa"]),
+            friction_angle_tolerance_deg=settings.friction_angle_tolerance_deg),
     }
     write_json(summary_path, summary)
     return summary

@@ -136,3 +136,14 @@ def test_history_and_material_files_from_synthetic_fits(tmp_path):
     assert "15080" in text and "e+04" not in text
     assert "Chosen: iteration 2 (converged)" in text and "do NOT lie" in text
     assert "about 15 specimens would narrow them" in text
+    assert material["cohesion_tolerance_pa"] == pytest.approx(706.5)
+    assert "converged: c within +- 706.5 Pa (10 % of c) and phi within +- 1 deg" in text
+
+
+def test_a_small_target_cohesion_is_matched_within_the_floor_and_says_so():
+    # Table 2's own peaks give c = 722 Pa: 10 % would be 72 Pa, finer than a fit resolves
+    assert SETTINGS.cohesion_tolerance_pa(722.0) == pytest.approx(500.0)
+    assert converged({"cohesion_pa": 1200.0, "friction_angle_deg": 31.9},
+                     {"cohesion_pa": 722.0, "friction_angle_deg": 31.9}, SETTINGS)
+    assert "+- 500 Pa (the 500 Pa floor, not 10 % of c)" in SETTINGS.tolerance_words(722.0)
+    assert "(10 % of c)" in SETTINGS.tolerance_words(7065.0)

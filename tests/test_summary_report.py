@@ -24,7 +24,9 @@ def material(engine: str, c: float, phi: float, converged: bool) -> dict:
              else {"friction": 0.42, "plasticity_depth": 0.05})
     return {"cohesion_pa": c, "friction_angle_deg": phi, "cohesion_ci95_pa": 900.0,
             "friction_angle_ci95_deg": 1.5, "interval_within_tolerance": False, "specimens": 6,
-            "specimens_for_tolerance": 14,
+            "specimens_for_tolerance": 14, "cohesion_tolerance_pa": 706.5,
+            "friction_angle_tolerance_deg": 1.0,
+            "converged_means": "c within +- 706.5 Pa (10 % of c) and phi within +- 1 deg",
             "iterations": 3, "converged": converged, "micro": {"friction": 0.3, "strength_scale": 1.2},
             "target": TARGET, "test": "triaxial" if engine == "yade" else "shear_box", engine: model}
 
@@ -155,6 +157,9 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     # and how each engine's specimens' strengths were read
     row = page[page.index("LIGGGHTS shear box (hysteresis soil)"):]
     assert "moving means over 10% of the records" in row[:row.index("</tr>")]
+    # and what converged means, beside the target
+    row = page[page.index("<td>target</td>"):]
+    assert "converged means c within +- 706.5 Pa" in row[:row.index("</tr>")]
 
 
 def test_measured_drafts_are_merged_on_the_conditions_both_have(tmp_path):
