@@ -51,6 +51,7 @@ triaxial:
 
 shear_box:
   specimen_particles: 300       # fewer leave the LIGGGHTS shear box too noisy to calibrate on
+  lid_servo: auto               # as config/quick.yaml
   # the bin's soil is calibrated at the stresses the passes work at (8-14 cm deep: about
   # 1.5-2.5 kPa vertical), as in config/paper.yaml (paper Table 2: 1 and 10 kPa)
   normal_stresses_pa: [1000, 4000, 10000]
@@ -72,15 +73,12 @@ calibration:
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. It starts where the paper
-  # config's converged, at the same stresses; on these smaller specimens it converged in
-  # round 2 (c = 7534 +- 2049 Pa, phi = 32.51 +- 9.27 deg, measured). From friction 0.1 and
-  # depth 0.02 it did not converge in 4 rounds (at 10 and 40 kPa, nor at these stresses):
-  # 9 specimens scatter phi by more than the tolerance between nearby parameters.
-  friction: 0.001
+  # until the LIGGGHTS shear box gives the target's c and phi; as config/quick.yaml (the two
+  # share their calibrations)
+  friction: 0.03
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.017991614611406036
+  plasticity_depth: 0.02429
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.

@@ -9,6 +9,7 @@ import yaml
 
 from dempipe import contact
 from dempipe.config import ConfigError, config_name, load_config, load_schema, validate_config
+from dempipe.plan import Plan
 from tests.conftest import ROOT
 
 INJECTIONS = [
@@ -315,6 +316,15 @@ def test_the_config_reference_in_docs_is_current():
 
     assert (ROOT / "docs" / "config.md").read_text() == reference(load_schema()), (
         "docs/config.md is stale: .venv/bin/python -m dempipe.config_reference > docs/config.md")
+
+
+def test_the_quick_convergence_config_runs_on_the_quick_calibrations():
+    # it measures the quick bin's spheres and step, not another soil: a drifted key would
+    # calibrate a second soil for it, and its drafts would not be the quick case's
+    plans = [Plan.from_config(load_config(ROOT / "config" / f"{name}.yaml"), out="r")
+             for name in ("quick", "convergence_quick")]
+    for engine in ("yade", "liggghts"):
+        assert plans[0].calibration_key(engine) == plans[1].calibration_key(engine)
 
 
 @pytest.mark.parametrize("name", ["convergence", "convergence_quick"])
