@@ -1,7 +1,9 @@
 # The paper's case calibrated to its own Table 2 peaks (iteration 3: sigma1 = 5832 and 34945 Pa
 # at sigma3 = 1 and 10 kPa, which give c = 722 Pa, phi = 31.9 deg, not Fig. 8's 7065 Pa; see
-# README, Calibration (YADE)), at Table 2's stresses. Otherwise config/paper.yaml. Results
-# land in results/paper_table2/. Validated and dry-run tested; not yet run whole.
+# docs/physics.md, "Table 2 contradicts itself"), at Table 2's stresses. Otherwise
+# config/paper.yaml. Results land in results/paper_table2/. Converged means c within +- 500 Pa
+# (10 % of 722 Pa would be 72 Pa, finer than a fit through 18 specimens resolves: the
+# calibration loop's floor) and phi within +- 1 deg.
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
 
@@ -78,17 +80,24 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
+  # Where the YADE loop starts: one specimen per stress from friction 0.42, bonds x 5.3 read
+  # c = 934 Pa, phi = 42.4 deg (weaker bonds than config/paper.yaml's, and phi rose by 10 deg);
+  # the loop's next point, here, read c = 942 Pa, phi = 32.15 deg (measured).
+  start:
+    friction: 0.28780863318847216
+    strength_scale: 4.252861377449721
   specimens_per_stress: 6         # as config/paper.yaml
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. Adhesion raises the friction
-  # angle, so the friction starts low: on the quick specimens (3 seeds, 10 and 40 kPa)
-  # friction 0.1 at 15 x 1.5e-3 gave c = 6.8 +- 6.6 kPa, phi = 34 +- 8 deg.
-  friction: 0.1
+  # until the LIGGGHTS shear box gives the target's c and phi. One specimen per stress on
+  # the 1600-sphere box (measured): friction 0.25 at depth 0.0025 read c = 1523 Pa, phi = 32.0
+  # deg; 0.248 at 0.00128, 1086 Pa and 29.4 deg; 0.313 at 0.00060, 513 Pa and 32.5 deg. The
+  # start is the last friction at the depth where c, interpolated in log depth, meets 722 Pa.
+  friction: 0.313
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.02
+  plasticity_depth: 0.00085
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.
@@ -115,6 +124,8 @@ study:                            # Figs. 12-14: rake x speed at 20 cm; Fig. 11:
     rake_deg: 15
     speed_m_s: 3.6
     depth_m: 0.12
+    replicates: 4                 # as config/paper.yaml
+  replicates: 3                   # as config/paper.yaml: packing seeds 1, 2, 3
 
 passes:
   output_interval_s: 1.0e-3       # 1 kHz force record
