@@ -48,6 +48,23 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
         assert f"results/paper/passes/rake_deg~15/speed_m_s~3.6/depth_m~0.12/seed~{seed}/force.txt" in text
     assert "results/paper/passes/rake_deg~5/speed_m_s~2/depth_m~0.2/seed~4" not in text
     assert "results/paper/report.html" in text
+    # a finished round's bookkeeping goes before the next engine run: it unlocks a round
+    priority = job_priorities(text)
+    engine_runs = priority["run_triaxial"] | priority["run_liggghts_shear_box"]
+    for rule in ("calibration_start", "triaxial_strength", "liggghts_shear_strength",
+                 "calibration_fit"):
+        assert min(priority[rule]) > max(engine_runs), (rule, priority[rule], engine_runs)
+    assert min(engine_runs) > max(priority["run_pass"] | priority["fill_bin"])
+
+
+def job_priorities(dry_run_text: str) -> dict[str, set[int]]:
+    """Rule name -> the priorities of its jobs in a dry run's listing (0 when not shown)."""
+    priorities: dict[str, set[int]] = {}
+    for block in re.split(r"^(?:local)?(?:rule|checkpoint) ", dry_run_text, flags=re.M)[1:]:
+        name = block.split(":", 1)[0]
+        shown = re.search(r"^\s+priority: (\d+)$", block.split("\n\n")[0], re.M)
+        priorities.setdefault(name, set()).add(int(shown.group(1)) if shown else 0)
+    return priorities
 
 
 def test_table2_config_calibrates_to_table2_peaks_at_its_stresses(tmp_path):

@@ -5,6 +5,9 @@
 # calibration.specimens_per_stress packings (seeds), all in one Coulomb fit.
 # The loop's rounds follow one another, so its jobs go first (priority 1): a round left
 # waiting behind the passes would leave its later rounds for the end of the run, on one core.
+# Its bookkeeping goes before its engine runs (priority 2): a finished round's fit, seconds of
+# Python, waited 11 min 23 s behind the other engine's next round for a free core (measured,
+# config/paper_table2.yaml).
 from calibration.iteration import fit_iteration, write_history, write_next_micro
 from calibration.materials import start_micro
 from calibration.shear_box import run_liggghts_shear_box, tabulate_shear
@@ -17,7 +20,7 @@ rule calibration_start:
         micro=f"{CALIBRATION}/iter0/micro.json",
     params:
         micro=lambda wildcards: start_micro(CFG, wildcards.engine),
-    priority: 1
+    priority: 2
     log:
         f"{OUT}/logs/calibration_start/{{engine}}/{{calibration_key}}.log",
     run:
@@ -34,7 +37,7 @@ rule calibration_propose:
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
-    priority: 1
+    priority: 2
     log:
         f"{OUT}/logs/calibration_propose/{{engine}}/{{calibration_key}}/iter{{iteration}}.log",
     run:
@@ -74,7 +77,7 @@ rule triaxial_strength:
         iteration_summaries,
     output:
         table=f"{PLAN.calibration_dir('yade')}/iter{{iteration}}/strength.csv",
-    priority: 1
+    priority: 2
     log:
         f"{OUT}/logs/triaxial_strength/iter{{iteration}}.log",
     run:
@@ -112,7 +115,7 @@ rule liggghts_shear_strength:
         unpack(liggghts_shear_curves),
     output:
         table=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/strength.csv",
-    priority: 1
+    priority: 2
     log:
         f"{OUT}/logs/liggghts_shear_strength/iter{{iteration}}.log",
     run:
@@ -128,7 +131,7 @@ checkpoint calibration_fit:
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
-    priority: 1
+    priority: 2
     log:
         f"{OUT}/logs/calibration_fit/{{engine}}/{{calibration_key}}/iter{{iteration}}.log",
     run:
@@ -157,7 +160,7 @@ rule calibration_result:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
         sections=lambda wildcards: PLAN.model_sections(wildcards.engine),
-    priority: 1
+    priority: 2
     log:
         f"{OUT}/logs/calibration_result/{{engine}}/{{calibration_key}}.log",
     run:
