@@ -107,7 +107,7 @@ def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
     specimens = calibration["specimens_per_fit"][engine]
     interval = "the 95 % intervals " + interval_words(
         calibration[f"{engine}_interval_within_tolerance"],
-        calibration[f"{engine}_specimens_for_tolerance"])
+        calibration[f"{engine}_specimens_for_tolerance"], specimens)
     return {
         "cohesion_pa": calibration[f"{engine}_cohesion_pa"],
         "cohesion_ci95_pa": calibration[f"{engine}_cohesion_ci95_pa"],

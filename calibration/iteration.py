@@ -109,14 +109,20 @@ def history_table(fits: list[dict], engine: str, sections: dict) -> pd.DataFrame
     return pd.DataFrame(rows)
 
 
-def interval_words(inside: bool, needed: int | None) -> str:
+def interval_words(inside: bool, needed: int | None, specimens: int) -> str:
     """Whether a calibration's 95 % intervals lie inside the tolerance, and if not, how many
-    specimens would narrow them to it (``loop.specimens_for_tolerance``)."""
+    specimens would narrow them to its width (``loop.specimens_for_tolerance``) or, when the
+    fit has that many already, that its estimate's offset carries them outside."""
     if inside:
         return "lie inside the tolerance"
-    return "do NOT lie inside the tolerance" + (
-        "" if needed is None
-        else f"; at this scatter about {needed} specimens would narrow them to it")
+    if needed is None:
+        return "do NOT lie inside the tolerance"
+    if needed > specimens:
+        return ("do NOT lie inside the tolerance; at this scatter about "
+                f"{needed} specimens would narrow them to it")
+    return ("do NOT lie inside the tolerance: they are as narrow as it (about "
+            f"{needed} specimens would do), but the estimate sits off the target, so they reach "
+            "beyond it")
 
 
 def write_history(fit_paths, history_csv, history_md, material_path, *, engine: str,
@@ -144,7 +150,7 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
                            f"phi = {chosen['friction_angle_deg']:.4g} +- "
                            f"{chosen['friction_angle_ci95_deg']:.2g} deg (95 % intervals of the "
                            f"fit through {chosen['points']} specimens' peaks); the intervals "
-                           + interval_words(inside, needed) + ".\n")
+                           + interval_words(inside, needed, chosen["points"]) + ".\n")
     micro = {"friction": chosen["friction"], "strength_scale": chosen["strength_scale"]}
     material = {
         "engine": engine,

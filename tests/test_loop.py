@@ -147,3 +147,15 @@ def test_a_small_target_cohesion_is_matched_within_the_floor_and_says_so():
                      {"cohesion_pa": 722.0, "friction_angle_deg": 31.9}, SETTINGS)
     assert "+- 500 Pa (the 500 Pa floor, not 10 % of c)" in SETTINGS.tolerance_words(722.0)
     assert "(10 % of c)" in SETTINGS.tolerance_words(7065.0)
+
+
+def test_intervals_as_narrow_as_the_tolerance_but_off_target_are_not_sent_for_more_specimens():
+    from calibration.iteration import interval_words
+
+    # Table 2's LIGGGHTS soil (measured): phi = 32.82 +- 0.93 deg against 31.85 +- 1 deg, 18
+    # specimens; 16 would make the interval as narrow as the tolerance
+    text = interval_words(False, 16, 18)
+    assert "do NOT lie inside" in text and "estimate sits off the target" in text
+    assert "would narrow them" not in text
+    assert "about 78 specimens would narrow them to it" in interval_words(False, 78, 18)
+    assert interval_words(True, 16, 18) == "lie inside the tolerance"
