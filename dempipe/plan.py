@@ -38,6 +38,9 @@ CALIBRATION_SECTIONS = {
     "yade": ("seed", "particles", "contact", "bond", "triaxial", "calibration"),
     "liggghts": ("seed", "particles", "contact", "liggghts_soil", "shear_box", "fill", "calibration"),
 }
+# calibration keys that steer the YADE loop alone: a change to one leaves the LIGGGHTS soil
+YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_min",
+                  "bond_strength_scale_max")
 CALIBRATIONS = "results/calibrations"
 FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
                 "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",
@@ -84,6 +87,9 @@ def sized(section: dict, specimen: dict) -> dict:
 def calibration_key(config: dict, engine: str, target: dict) -> str:
     """12 hex digits of the SHA-256 of what the engine's calibration depends on."""
     basis = {key: config[key] for key in CALIBRATION_SECTIONS[engine] if key in config}
+    if engine == "liggghts":
+        basis["calibration"] = {key: value for key, value in basis["calibration"].items()
+                                if key not in YADE_LOOP_KEYS}
     text = json.dumps({**basis, "target": target}, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
 

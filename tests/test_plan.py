@@ -194,6 +194,16 @@ def test_configs_on_one_soil_share_their_calibrations(quick_raw):
     stepped = plan_of(stepped)
     assert stepped.calibration_key("yade") == base.calibration_key("yade")
     assert stepped.calibration_key("liggghts") != base.calibration_key("liggghts")
+    # where the YADE loop starts is YADE's alone
+    started = copy.deepcopy(quick_raw)
+    started["calibration"]["start"] = {"friction": 0.3, "strength_scale": 2.0}
+    started = plan_of(started)
+    assert started.calibration_key("yade") != base.calibration_key("yade")
+    assert started.calibration_key("liggghts") == base.calibration_key("liggghts")
+    # the tolerances and specimens are both loops'
+    wider = copy.deepcopy(quick_raw)
+    wider["calibration"]["specimens_per_stress"] = 4
+    assert plan_of(wider).calibration_key("liggghts") != base.calibration_key("liggghts")
     # another target is another calibration
     target = Plan.from_config(base.cfg, out="results/x", target={"cohesion_pa": 1.0})
     assert target.calibration_key("yade") != Plan.from_config(base.cfg, out="r").calibration_key("yade")
