@@ -3,7 +3,8 @@
 # docs/physics.md, "Table 2 contradicts itself"), at Table 2's stresses. Otherwise
 # config/paper.yaml. Results land in results/paper_table2/. Converged means c within +- 500 Pa
 # (10 % of 722 Pa would be 72 Pa, finer than a fit through 18 specimens resolves: the
-# calibration loop's floor) and phi within +- 1 deg.
+# calibration loop's floor) and phi within +- 1 deg. Run whole at dbe6af5 (86 min 53 s on 2
+# cores, measured): README, "Table 2's own peaks".
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
 
@@ -80,12 +81,15 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
-  # Where the YADE loop starts: one specimen per stress from friction 0.42, bonds x 5.3 read
-  # c = 934 Pa, phi = 42.4 deg (weaker bonds than config/paper.yaml's, and phi rose by 10 deg);
-  # the loop's next point, here, read c = 942 Pa, phi = 32.15 deg (measured).
+  # Where the YADE loop starts. One specimen per stress from friction 0.42, bonds x 5.3 read
+  # c = 934 Pa, phi = 42.4 deg (weaker bonds than config/paper.yaml's, and phi rose by 10 deg),
+  # the loop's next point c = 942 Pa, phi = 32.15 deg. With six specimens per stress the loop
+  # went from there (0.2878, x 4.253: c = 752 +- 213 Pa, phi = 33.60 +- 0.83 deg) to here in
+  # one round: c = 713 +- 278 Pa, phi = 31.67 +- 1.15 deg (measured). The engine is
+  # deterministic, so from here round 1 repeats that answer's runs.
   start:
-    friction: 0.28780863318847216
-    strength_scale: 4.252861377449721
+    friction: 0.26596744384036963
+    strength_scale: 4.113592376653294
   specimens_per_stress: 6         # as config/paper.yaml
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
@@ -93,7 +97,9 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # until the LIGGGHTS shear box gives the target's c and phi. One specimen per stress on
   # the 1600-sphere box (measured): friction 0.25 at depth 0.0025 read c = 1523 Pa, phi = 32.0
   # deg; 0.248 at 0.00128, 1086 Pa and 29.4 deg; 0.313 at 0.00060, 513 Pa and 32.5 deg. The
-  # start is the last friction at the depth where c, interpolated in log depth, meets 722 Pa.
+  # start is the last friction at the depth where c, interpolated in log depth, meets 722 Pa;
+  # with six specimens per stress round 1 converged here: c = 717 +- 159 Pa, phi = 32.82 +-
+  # 0.93 deg (measured).
   friction: 0.313
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
