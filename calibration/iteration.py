@@ -109,6 +109,16 @@ def history_table(fits: list[dict], engine: str, sections: dict) -> pd.DataFrame
     return pd.DataFrame(rows)
 
 
+def tolerance_words(settings: Settings, target_cohesion: float) -> str:
+    """What converged means for this target, in the units a researcher checks."""
+    fraction = f"{100 * settings.cohesion_tolerance_fraction:g} % of c"
+    tolerance = settings.cohesion_tolerance_pa(target_cohesion)
+    rule = (fraction if tolerance > settings.cohesion_floor_pa
+            else f"the {settings.cohesion_floor_pa:g} Pa floor, not {fraction}")
+    return (f"c within +- {tolerance:.4g} Pa ({rule}) and phi within "
+            f"+- {settings.friction_angle_tolerance_deg:g} deg")
+
+
 def interval_words(inside: bool, needed: int | None, specimens: int) -> str:
     """Whether a calibration's 95 % intervals lie inside the tolerance, and if not, how many
     specimens would narrow them to its width (``loop.specimens_for_tolerance``) or, when the
@@ -137,10 +147,11 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
     chosen = best(fits, target, settings)
     inside = interval_within_tolerance(chosen, target, settings)
     needed = specimens_for_tolerance(chosen, target, settings)
+    converged_means = tolerance_words(settings, target["cohesion_pa"])
     write_text(history_md, f"# {engine} calibration history ({VIRTUAL_TESTS[engine]} test; "
                            f"target: c = {target['cohesion_pa']:.4g} Pa, "
                            f"phi = {target['friction_angle_deg']:.4g} deg; {target['source']}; "
-                           f"converged: {settings.tolerance_words(target['cohesion_pa'])})\n\n"
+                           f"converged: {converged_means})\n\n"
                            + table.map(lambda v: readable_number(v) if isinstance(v, float) else v)
                            .to_markdown(index=False, disable_numparse=True) + "\n"
                            + f"\nChosen: iteration {chosen['iteration']}"
@@ -162,7 +173,7 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
         # what converged means: |c - target| and |phi - target| at most these
         "cohesion_tolerance_pa": settings.cohesion_tolerance_pa(target["cohesion_pa"]),
         "friction_angle_tolerance_deg": settings.friction_angle_tolerance_deg,
-        "converged_means": settings.tolerance_words(target["cohesion_pa"]),
+        "converged_means": converged_means,
         "cohesion_pa": chosen["cohesion_pa"],
         "friction_angle_deg": chosen["friction_angle_deg"],
         "cohesion_ci95_pa": chosen["cohesion_ci95_pa"],

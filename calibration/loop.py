@@ -59,15 +59,6 @@ class Settings:
         """How far from the target a calibrated c may lie and count as matched."""
         return self.cohesion_tolerance_fraction * self.cohesion_scale(target_cohesion)
 
-    def tolerance_words(self, target_cohesion: float) -> str:
-        """What converged means for this target, in the units a researcher checks."""
-        fraction = f"{100 * self.cohesion_tolerance_fraction:g} % of c"
-        tolerance = self.cohesion_tolerance_pa(target_cohesion)
-        rule = (fraction if tolerance > self.cohesion_floor_pa
-                else f"the {self.cohesion_floor_pa:g} Pa floor, not {fraction}")
-        return (f"c within +- {tolerance:.4g} Pa ({rule}) and phi within "
-                f"+- {self.friction_angle_tolerance_deg:g} deg")
-
 
 def misfit(result: dict, target: dict, settings: Settings) -> np.ndarray:
     """(phi error in deg, c error in units of the cohesion scale)."""

@@ -141,12 +141,14 @@ def test_history_and_material_files_from_synthetic_fits(tmp_path):
 
 
 def test_a_small_target_cohesion_is_matched_within_the_floor_and_says_so():
+    from calibration.iteration import tolerance_words
+
     # Table 2's own peaks give c = 722 Pa: 10 % would be 72 Pa, finer than a fit resolves
     assert SETTINGS.cohesion_tolerance_pa(722.0) == pytest.approx(500.0)
     assert converged({"cohesion_pa": 1200.0, "friction_angle_deg": 31.9},
                      {"cohesion_pa": 722.0, "friction_angle_deg": 31.9}, SETTINGS)
-    assert "+- 500 Pa (the 500 Pa floor, not 10 % of c)" in SETTINGS.tolerance_words(722.0)
-    assert "(10 % of c)" in SETTINGS.tolerance_words(7065.0)
+    assert "+- 500 Pa (the 500 Pa floor, not 10 % of c)" in tolerance_words(SETTINGS, 722.0)
+    assert "(10 % of c)" in tolerance_words(SETTINGS, 7065.0)
 
 
 def test_intervals_as_narrow_as_the_tolerance_but_off_target_are_not_sent_for_more_specimens():
