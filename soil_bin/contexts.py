@@ -6,6 +6,14 @@ from __future__ import annotations
 from dempipe import contact
 from dempipe.soil_model import liggghts_seeds, settle_checks, soil_model_context, timestep
 
+# LIGGGHTS rebuilds every neighbour list whenever a mesh node has moved half the skin, so the
+# moving tool, not the soil, sets how often a pass rebuilds: with the soil model's 0.2 r_min,
+# every 6.5-9 steps at 2-4 m/s. Half a radius rebuilds 2.4 times less often; on a paper-scale
+# pass it cost 0.78-0.84 of the wall time, and a whole radius cost more again at 4 m/s (longer
+# lists in the pair loop; measured, docs/performance.md). The skin is the neighbour list's,
+# not the contact model's.
+PASS_SKIN_RADII = 0.5
+
 
 def bin_context(particles: dict, contact_cfg: dict, model: dict, bin_cfg: dict,
                 timestep: float) -> dict:
@@ -113,6 +121,7 @@ def pass_context(particles: dict, contact_cfg: dict, model: dict, bin_cfg: dict,
     output_every = max(1, int(output_interval_s / dt + 1e-9))
     return {
         **bin_context(particles, contact_cfg, model, bin_cfg, dt),
+        "skin": PASS_SKIN_RADII * particles["radius_min_m"],
         "speed": speed,
         "front_start": front_start,
         "steps": steps,
