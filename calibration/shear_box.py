@@ -18,6 +18,7 @@ from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, read_table, write_csv, write_json
 from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks,
                                 soil_model_context, timestep)
+from dempipe.specimen_size import shear_box_geometry
 from dempipe.stage import prepare_and_run, render_input
 from meshes.surface import grid_quad, write_stl
 
@@ -42,23 +43,6 @@ def shear_box_context(seed: int, particles: dict, material: dict, shear_box: dic
         "max_consolidation_steps": 400000,
         "curve_file": "shear.csv",
     }
-
-
-def solid_volume(particles: dict, count: int) -> float:
-    """The volume of ``count`` spheres of the config's size classes."""
-    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
-                                   particles["size_classes"])
-    return sum(n * 4.0 / 3.0 * math.pi * r**3
-               for r, n in zip(radii, contact.class_counts(radii, count)))
-
-
-def shear_box_geometry(particles: dict, count: int) -> dict:
-    """The shear box both engines use: its side holds the consolidated specimen (about 0.58
-    solid) 0.6 sides high; the shear plane is at half that height. The loose cloud it starts
-    from fills a quarter of its column."""
-    solid = solid_volume(particles, count)
-    side = (solid / (0.58 * 0.6)) ** (1.0 / 3.0)
-    return {"side": side, "plane": 0.3 * side, "cloud_height": solid / (0.25 * side**2)}
 
 
 def _servo_speed(normal_stress: float, particles: dict, stiffness: float) -> tuple[float, float]:

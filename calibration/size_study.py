@@ -17,10 +17,11 @@ import math
 import pandas as pd
 
 from calibration.iteration import fit_strength
-from calibration.shear_box import shear_box_geometry, shear_strength_table, solid_volume
+from calibration.shear_box import shear_strength_table
 from calibration.triaxial import runs_table
 from dempipe.atomic import read_json, write_csv, write_json
 from dempipe.plan import TESTS
+from dempipe.specimen_size import shear_box_geometry, solid_volume
 
 TABLE_COLUMNS = ("test", "particles", "particle_factor", "specimen_side_largest_diameters", "points",
                  "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",

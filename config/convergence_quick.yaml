@@ -57,6 +57,7 @@ shear_box:
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.02
   max_shear_displacement: 0.1
+  max_inertial_number: 1.0e-2   # as config/quick.yaml
 
 calibration:
   target:

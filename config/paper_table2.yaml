@@ -72,6 +72,7 @@ shear_box:
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
+  max_inertial_number: 2.5e-3   # as config/paper.yaml: I = 2.3e-3 at 1 kPa
 
 calibration:
   target:

@@ -59,6 +59,8 @@ shear_box:
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.02
   max_shear_displacement: 0.1
+  # a fast test, not quasi-static: I = 8.6e-3 at 1 kPa (0.02 m/s over a 0.26 m specimen)
+  max_inertial_number: 1.0e-2
   # The proportional lid: with the PI lid this 300-sphere box read phi = 24.8-40.0 deg at
   # the soil of lowest friction (+- 10-13 deg) and 4 rounds did not converge, measured; an
   # 800-sphere box was not tried to the end. The paper config uses the PI lid.

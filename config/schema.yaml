@@ -205,6 +205,14 @@ properties:
         maxItems: 20
         items: {type: number, minimum: 10, maximum: 1.0e+8}
       shear_velocity_m_s: {type: number, minimum: 1.0e-6, maximum: 1, description: Speed of the upper frame.}
+      max_inertial_number:
+        description: >-
+          Largest inertial number rate*d*sqrt(rho/sigma_n) accepted at the lowest normal
+          stress, the rate being the frame's speed over the specimen's height (0.6 box sides).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+        default: 1.0e-3
       max_shear_displacement:
         description: Shearing ends at this displacement, as a fraction of the box side.
         type: number

@@ -77,6 +77,7 @@ shear_box:
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
+  max_inertial_number: 3.0e-3   # as config/paper.yaml; the half box of 800 spheres: I = 3.0e-3
 
 calibration:
   target:

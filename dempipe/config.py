@@ -19,6 +19,7 @@ import jsonschema
 import yaml
 
 from dempipe.geometry import GeometryError, SweepGeometry
+from dempipe.specimen_size import shear_box_rate
 from dempipe.sweep import TOOL_PREFIX, label, with_values
 
 REPOSITORY = Path(__file__).resolve().parent.parent
@@ -203,15 +204,33 @@ def _cross_checks(config: dict) -> list[str]:
     if factors is not None and not ({1, 2} <= set(factors) and factors == sorted(set(factors))):
         problems.append(f"size_study.particle_factors: value {factors} is not allowed; allowed: "
                         "strictly increasing factors that include 1 and 2")
-    pressures = t["confining_pressures_pa"]
-    inertial = inertial_number(t["strain_rate_1_s"], p["radius_min_m"] + p["radius_max_m"],
-                               p["density_kg_m3"], min(pressures))
-    if inertial > t["max_inertial_number"]:
-        problems.append(
-            f"triaxial.strain_rate_1_s: value {t['strain_rate_1_s']} gives inertial number "
-            f"{inertial:.3g} at the lowest confining pressure, above triaxial.max_inertial_number "
-            f"= {t['max_inertial_number']}; allowed: a rate up to "
-            f"{t['strain_rate_1_s'] * t['max_inertial_number'] / inertial:.3g} 1/s")
+    problems += _quasi_static_checks(p, t, config["shear_box"], min([1, *(factors or [])]))
+    return problems
+
+
+def _quasi_static_checks(particles: dict, triaxial: dict, shear_box: dict,
+                         smallest_factor: float) -> list[str]:
+    """Each virtual test's inertial number at its lowest stress against its own limit: the
+    triaxial's at its axial strain rate, the box's at its frame speed over the specimen's
+    height, in the smallest box the config runs (the size study's, when it has one)."""
+    diameter = particles["radius_min_m"] + particles["radius_max_m"]
+    smallest_box = {**shear_box,
+                    "specimen_particles": round(smallest_factor * shear_box["specimen_particles"])}
+    box_where = "normal stress" + (f" in the size study's box of {smallest_box['specimen_particles']} spheres"
+                                   if smallest_factor < 1 else "")
+    tests = (("triaxial", triaxial, "strain_rate_1_s", triaxial["strain_rate_1_s"],
+              triaxial["confining_pressures_pa"], "confining pressure", "a rate", "1/s"),
+             ("shear_box", shear_box, "shear_velocity_m_s", shear_box_rate(particles, smallest_box),
+              shear_box["normal_stresses_pa"], box_where, "a speed", "m/s"))
+    problems = []
+    for name, section, key, rate, stresses, stress_name, allowed, unit in tests:
+        inertial = inertial_number(rate, diameter, particles["density_kg_m3"], min(stresses))
+        limit = section["max_inertial_number"]
+        if inertial > limit:
+            problems.append(
+                f"{name}.{key}: value {section[key]} gives inertial number {inertial:.3g} at the "
+                f"lowest {stress_name}, above {name}.max_inertial_number = {limit}; allowed: "
+                f"{allowed} up to {section[key] * limit / inertial:.3g} {unit}")
     return problems
 
 

@@ -41,6 +41,8 @@ CALIBRATION_SECTIONS = {
 # calibration keys that steer the YADE loop alone: a change to one leaves the LIGGGHTS soil
 YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_min",
                   "bond_strength_scale_max")
+# limits that only validate a config: a change to one runs nothing differently
+CHECK_ONLY_KEYS = ("max_inertial_number",)
 CALIBRATIONS = "results/calibrations"
 FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
                 "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",
@@ -86,10 +88,14 @@ def sized(section: dict, specimen: dict) -> dict:
 
 def calibration_key(config: dict, engine: str, target: dict) -> str:
     """12 hex digits of the SHA-256 of what the engine's calibration depends on."""
-    basis = {key: config[key] for key in CALIBRATION_SECTIONS[engine] if key in config}
-    if engine == "liggghts":
-        basis["calibration"] = {key: value for key, value in basis["calibration"].items()
-                                if key not in YADE_LOOP_KEYS}
+    def left_out(section):
+        return CHECK_ONLY_KEYS + (YADE_LOOP_KEYS if (engine, section) == ("liggghts", "calibration")
+                                  else ())
+
+    basis = {section: ({key: value for key, value in config[section].items()
+                        if key not in left_out(section)}
+                       if isinstance(config[section], dict) else config[section])
+             for section in CALIBRATION_SECTIONS[engine] if section in config}
     text = json.dumps({**basis, "target": target}, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
 

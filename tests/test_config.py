@@ -181,6 +181,23 @@ def test_cross_checks(raw, change, message):
         validate_config(raw)
 
 
+def test_the_shear_box_is_held_to_its_inertial_number_in_its_smallest_box(raw):
+    # the paper's box: 0.01 m/s over a 0.468 m specimen of 1600 spheres, I = 2.35e-3 at 1 kPa
+    raw["shear_box"]["max_inertial_number"] = 2.0e-3
+    with pytest.raises(ConfigError) as err:
+        validate_config(raw)
+    assert ("shear_box.shear_velocity_m_s: value 0.01 gives inertial number 0.00235 at the "
+            "lowest normal stress, above shear_box.max_inertial_number = 0.002; allowed: a speed "
+            "up to 0.00853 m/s") in str(err.value)
+    raw["shear_box"]["shear_velocity_m_s"] = 0.0085
+    validate_config(raw)
+    # a size study also shears a box of half the spheres, shorter, so sheared faster
+    raw["size_study"] = {"particle_factors": [0.5, 1, 2]}
+    with pytest.raises(ConfigError, match=r"inertial number 0\.002\d+ at the lowest normal "
+                                          r"stress in the size study's box of 800 spheres"):
+        validate_config(raw)
+
+
 def test_all_problems_reported_at_once(raw):
     raw["seed"] = -1
     raw["contact"]["friction"] = -1

@@ -139,6 +139,7 @@ def test_specimens_are_every_stress_at_every_seed(quick):
 def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
     assert Plan.from_config(validate_config(copy.deepcopy(quick_raw)), out="r").size_fits == []
     quick_raw["size_study"] = {"particle_factors": [0.5, 1, 2]}
+    quick_raw["shear_box"]["max_inertial_number"] = 0.02  # its half box: 1.1e-2
     plan = plan_of(quick_raw)
     own = quick_raw["triaxial"]["specimen_particles"]
     # the factor-1 triaxial runs are the calibration's iteration 0, not a second set
@@ -200,6 +201,15 @@ def test_configs_on_one_soil_share_their_calibrations(quick_raw):
     started = plan_of(started)
     assert started.calibration_key("yade") != base.calibration_key("yade")
     assert started.calibration_key("liggghts") == base.calibration_key("liggghts")
+    # a limit that only validates the config calibrates nothing differently; the box's speed does
+    for section in ("triaxial", "shear_box"):
+        checked = copy.deepcopy(quick_raw)
+        checked[section]["max_inertial_number"] = 0.05
+        assert all(plan_of(checked).calibration_key(e) == base.calibration_key(e)
+                   for e in ("yade", "liggghts"))
+    slower = copy.deepcopy(quick_raw)
+    slower["shear_box"]["shear_velocity_m_s"] = 0.01
+    assert plan_of(slower).calibration_key("liggghts") != base.calibration_key("liggghts")
     # the tolerances and specimens are both loops'
     wider = copy.deepcopy(quick_raw)
     wider["calibration"]["specimens_per_stress"] = 4

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 
 from calibration.materials import initial_micro, yade_material
-from calibration.shear_box import (liggghts_shear_box_context, shear_box_context,
-                                   shear_box_geometry)
+from calibration.shear_box import liggghts_shear_box_context, shear_box_context
 from calibration.triaxial import triaxial_context
 from dempipe.render import RenderError, render, render_to
 from dempipe.soil_model import liggghts_material, liggghts_seeds
+from dempipe.specimen_size import shear_box_geometry
 from soil_bin.contexts import corrected_density, densify_context, fill_context, pass_context
 from tests.conftest import ROOT
 

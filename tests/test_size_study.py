@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from calibration.loop import Settings
-from calibration.shear_box import shear_box_geometry
+from dempipe.specimen_size import shear_box_geometry
 from calibration.size_study import specimen_side, verdicts, write_size_study
 from dempipe.plan import particle_counts, specimens
 from dempipe.atomic import read_json, write_json

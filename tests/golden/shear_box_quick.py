@@ -52,7 +52,7 @@ def loose_cloud(size, radii, counts, seed):
             placed.append((c, radius))
     return [(Vector3(*c), r) for c, r in placed]
 
-# The box of calibration.shear_box.shear_box_geometry, shared with the LIGGGHTS shear box.
+# The box of dempipe.specimen_size.shear_box_geometry, shared with the LIGGGHTS shear box.
 side = 0.42420569977783024
 plane = 0.12726170993334907
 cloud_height = 0.5904943340907395
