@@ -118,6 +118,31 @@ def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
     }
 
 
+# a granular test is usually taken as quasi-static below this inertial number
+QUASI_STATIC_INERTIAL_NUMBER = 1e-3
+
+
+def quasi_static_words(quasi_static: dict) -> str:
+    """How fast each virtual test loaded its specimens: its inertial number at its lowest
+    stress, its limit and its rate, and whether it is past where a test counts as quasi-static."""
+    words = {"triaxial": ("the YADE triaxial", "its lowest confining pressure",
+                          "an axial strain rate", ""),
+             "shear_box": ("both shear boxes", "their lowest normal stress", "a nominal shear rate",
+                           " (the frame's speed over the specimen's height; the band it shears "
+                           "in is thinner, so sheared faster)")}
+    parts = []
+    for name, test in quasi_static.items():
+        who, stress, rate, rate_note = words[name]
+        past = (f", above the {QUASI_STATIC_INERTIAL_NUMBER:g} under which a test is usually "
+                "taken as quasi-static" if test["inertial_number"] > QUASI_STATIC_INERTIAL_NUMBER
+                else "")
+        parts.append(f"{who} ran at inertial number {test['inertial_number']:.2g} (limit "
+                     f"{test['max_inertial_number']:g}) at {stress}, "
+                     f"{test['at_stress_pa']:g} Pa, at {rate} of {test['rate_1_s']:.3g} 1/s"
+                     f"{rate_note}{past}")
+    return "Loading rate: " + "; ".join(parts) + "."
+
+
 def _size_study(study: dict, table_path) -> dict:
     """The size study's fits and, per test, what doubling the config's specimen does."""
     verdicts = pd.DataFrame([{"test": test, **entry} for test, entry in study["tests"].items()])
@@ -200,7 +225,7 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
                  _table(pd.DataFrame(calibration["test_agreement"], columns=[
                      "test", "friction_angle_difference_deg", "friction_angle_difference_ci95_deg",
                      "cohesion_difference_fraction", "cohesion_difference_ci95_fraction", "agreed"])),
-                 _note(AGREEMENT_NOTE)),
+                 _note(AGREEMENT_NOTE), _note(quasi_static_words(calibration["quasi_static"]))),
         _section("Figures", *figure_html),
         *([_size_study(summary["size_study"], size_study_table)] if size_study_table else []),
         _section("Table 1: soil moisture (paper's samples)", _table(moisture_table())),

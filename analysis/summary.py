@@ -59,11 +59,12 @@ def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict) -> list[d
 
 
 def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_boundary: str,
-                  swept_columns=(), summary_dir) -> dict:
+                  quasi_static: dict, swept_columns=(), summary_dir) -> dict:
     """Collect the tables of one run into one dict. ``inputs`` are the summary rule's named
     inputs (``dempipe.plan.Plan.summary_inputs``); figure paths are made relative to
     ``summary_dir``; each pass entry carries the swept parameters' columns too;
-    ``triaxial_boundary`` is how the YADE specimens were held (config triaxial.boundary)."""
+    ``triaxial_boundary`` is how the YADE specimens were held (config triaxial.boundary);
+    ``quasi_static`` the virtual tests' inertial numbers (``dempipe.config.quasi_static``)."""
     packing = read_json(inputs["packing"])
     material = read_json(inputs["yade_material"])
     liggghts = read_json(inputs["liggghts_material"])
@@ -92,6 +93,8 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "yade_specimens_for_tolerance": material["specimens_for_tolerance"],
             "specimens_per_fit": {"yade": material["specimens"], "liggghts": liggghts["specimens"]},
             "yade_triaxial_boundary": triaxial_boundary,
+            # each virtual test's inertial number at its lowest stress, its rate and its limit
+            "quasi_static": quasi_static,
             "iterations": material["iterations"],
             "converged": material["converged"],
             "micro": material["micro"],

@@ -208,29 +208,43 @@ def _cross_checks(config: dict) -> list[str]:
     return problems
 
 
+def quasi_static(particles: dict, triaxial: dict, shear_box: dict, factor: float = 1.0) -> dict:
+    """Each virtual test's inertial number at its lowest stress, with its rate and its limit:
+    the triaxial's at its axial strain rate, the box's at its frame speed over the specimen's
+    height (in the box of ``factor`` times the config's spheres)."""
+    diameter = particles["radius_min_m"] + particles["radius_max_m"]
+    box = {**shear_box, "specimen_particles": round(factor * shear_box["specimen_particles"])}
+    tests = {"triaxial": (triaxial, triaxial["strain_rate_1_s"],
+                          triaxial["confining_pressures_pa"]),
+             "shear_box": (shear_box, shear_box_rate(particles, box),
+                           shear_box["normal_stresses_pa"])}
+    return {name: {"rate_1_s": rate, "at_stress_pa": min(stresses),
+                   "inertial_number": inertial_number(rate, diameter, particles["density_kg_m3"],
+                                                      min(stresses)),
+                   "max_inertial_number": section["max_inertial_number"]}
+            for name, (section, rate, stresses) in tests.items()}
+
+
 def _quasi_static_checks(particles: dict, triaxial: dict, shear_box: dict,
                          smallest_factor: float) -> list[str]:
-    """Each virtual test's inertial number at its lowest stress against its own limit: the
-    triaxial's at its axial strain rate, the box's at its frame speed over the specimen's
-    height, in the smallest box the config runs (the size study's, when it has one)."""
-    diameter = particles["radius_min_m"] + particles["radius_max_m"]
-    smallest_box = {**shear_box,
-                    "specimen_particles": round(smallest_factor * shear_box["specimen_particles"])}
-    box_where = "normal stress" + (f" in the size study's box of {smallest_box['specimen_particles']} spheres"
-                                   if smallest_factor < 1 else "")
-    tests = (("triaxial", triaxial, "strain_rate_1_s", triaxial["strain_rate_1_s"],
-              triaxial["confining_pressures_pa"], "confining pressure", "a rate", "1/s"),
-             ("shear_box", shear_box, "shear_velocity_m_s", shear_box_rate(particles, smallest_box),
-              shear_box["normal_stresses_pa"], box_where, "a speed", "m/s"))
+    """``quasi_static`` against the limits, the box in the smallest one the config runs (the
+    size study's, when it has one)."""
+    box_where = "normal stress" + (
+        f" in the size study's box of {round(smallest_factor * shear_box['specimen_particles'])} "
+        "spheres" if smallest_factor < 1 else "")
+    words = {"triaxial": ("strain_rate_1_s", "confining pressure", "a rate", "1/s"),
+             "shear_box": ("shear_velocity_m_s", box_where, "a speed", "m/s")}
+    sections = {"triaxial": triaxial, "shear_box": shear_box}
     problems = []
-    for name, section, key, rate, stresses, stress_name, allowed, unit in tests:
-        inertial = inertial_number(rate, diameter, particles["density_kg_m3"], min(stresses))
-        limit = section["max_inertial_number"]
+    for name, test in quasi_static(particles, triaxial, shear_box, smallest_factor).items():
+        key, stress_name, allowed, unit = words[name]
+        value, inertial = sections[name][key], test["inertial_number"]
+        limit = test["max_inertial_number"]
         if inertial > limit:
             problems.append(
-                f"{name}.{key}: value {section[key]} gives inertial number {inertial:.3g} at the "
+                f"{name}.{key}: value {value} gives inertial number {inertial:.3g} at the "
                 f"lowest {stress_name}, above {name}.max_inertial_number = {limit}; allowed: "
-                f"{allowed} up to {section[key] * limit / inertial:.3g} {unit}")
+                f"{allowed} up to {value * limit / inertial:.3g} {unit}")
     return problems
 
 

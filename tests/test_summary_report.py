@@ -14,9 +14,14 @@ from analysis.draft import pool_replicates
 from analysis.report import build_report
 from analysis.study import write_study_tables
 from analysis.summary import build_summary
+from dempipe.config import load_config, quasi_static
 from dempipe.plan import FIGURE, PROVENANCE
+from tests.conftest import ROOT
 
 TARGET = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0, "source": "synthetic target"}
+# the quick config's loading rates (the one thing here not made up)
+QUICK = load_config(ROOT / "config" / "quick.yaml")
+QUASI_STATIC = quasi_static(QUICK["particles"], QUICK["triaxial"], QUICK["shear_box"])
 
 
 def material(engine: str, c: float, phi: float, converged: bool) -> dict:
@@ -94,7 +99,7 @@ def run(tmp_path):
 def test_the_summary_gathers_and_derives(run):
     out, inputs = run
     summary = build_summary(inputs, config_name="quick", triaxial_boundary="periodic",
-                            summary_dir=str(out))
+                            quasi_static=QUASI_STATIC, summary_dir=str(out))
     calibration = summary["calibration"]
     assert calibration["calibration_keys"] == {"yade": "0123456789ab", "liggghts": "abcdef012345"}
     agreement = {row["test"]: row for row in calibration["test_agreement"]}
@@ -119,7 +124,7 @@ def test_the_summary_gathers_and_derives(run):
 def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     out, inputs = run
     summary = build_summary(inputs, config_name="quick", triaxial_boundary="periodic",
-                            summary_dir=str(out))
+                            quasi_static=QUASI_STATIC, summary_dir=str(out))
     config = tmp_path / "quick.yaml"
     config.write_text("seed: 1  # <script>alert(1)</script>\n")
     report_inputs = {
@@ -160,6 +165,13 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     # and what converged means, beside the target
     row = page[page.index("<td>target</td>"):]
     assert "converged means c within +- 706.5 Pa" in row[:row.index("</tr>")]
+    # and how fast each test loaded: the quick triaxial is quasi-static, its 300-sphere box
+    # (0.02 m/s over 0.255 m, at 1 kPa) is not
+    rate = page[page.index("Loading rate:"):]
+    rate = rate[:rate.index("</p>")]
+    triaxial, box = rate.split("; both shear boxes")
+    assert "inertial number 0.00087 (limit 0.001" in triaxial and "above" not in triaxial
+    assert "inertial number 0.0086 (limit 0.01" in box and "above the 0.001" in box
 
 
 def test_measured_drafts_are_merged_on_the_conditions_both_have(tmp_path):
