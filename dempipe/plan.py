@@ -88,13 +88,14 @@ def sized(section: dict, specimen: dict) -> dict:
 
 def calibration_key(config: dict, engine: str, target: dict) -> str:
     """12 hex digits of the SHA-256 of what the engine's calibration depends on."""
-    def left_out(section):
-        return CHECK_ONLY_KEYS + (YADE_LOOP_KEYS if (engine, section) == ("liggghts", "calibration")
-                                  else ())
+    def kept(section, values):
+        if not isinstance(values, dict):
+            return values
+        left_out = CHECK_ONLY_KEYS + (YADE_LOOP_KEYS if (engine, section) == ("liggghts", "calibration")
+                                      else ())
+        return {key: value for key, value in values.items() if key not in left_out}
 
-    basis = {section: ({key: value for key, value in config[section].items()
-                        if key not in left_out(section)}
-                       if isinstance(config[section], dict) else config[section])
+    basis = {section: kept(section, config[section])
              for section in CALIBRATION_SECTIONS[engine] if section in config}
     text = json.dumps({**basis, "target": target}, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
