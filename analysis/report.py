@@ -243,7 +243,11 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
                        "Godwin's tine plus wings is the model made for it; the Reece and "
                        "McKyes-Ali wedges are for blades that reach the surface. Each model is "
                        "fed the target's strength and the bin soil's own (the LIGGGHTS "
-                       "calibration's c and phi)."),
+                       "calibration's c and phi). Each gap is the DEM's draft over the model's, "
+                       "minus one, averaged over the conditions, beside its lowest and highest "
+                       "condition; its 95 % half-width comes from the DEM's intervals alone "
+                       "(averaged, as for conditions that share their beds and err together), "
+                       "the models' c and phi taken as exact."),
                  _table(analytic_gaps(pd.read_csv(inputs["analytic"]))),
                  _table(pd.read_csv(inputs["analytic"]))),
         _section("Measured soil-bin draft", measured_html),

@@ -163,16 +163,23 @@ GAP_LIMIT = 0.30
 
 
 def analytic_gaps(table: pd.DataFrame) -> pd.DataFrame:
-    """Per model and soil: the DEM's mean draft over the model's, minus one, over the table's
-    conditions, and the model's note wherever the gap stays above GAP_LIMIT."""
+    """Per model and soil: the DEM's draft over the model's, minus one, averaged over the
+    table's conditions, with its lowest and highest condition and the 95 % half-width the
+    DEM's own intervals give it (each condition's interval over the model's draft, averaged:
+    the bound for conditions that share their beds, so err together; the model's inputs, c
+    and phi, are taken as exact), and the model's note wherever the gap stays above GAP_LIMIT."""
     rows = []
     for column in table.columns:
         model = next((m for m in MODEL_NOTES if column.startswith(m + "_")), None)
         if model is None or not column.endswith("_n") or "shank" in column:
             continue
-        gap = float((table.dem_draft_n / table[column]).mean() - 1.0)
+        ratio, interval = table.dem_draft_n / table[column], table.dem_ci95_n / table[column]
+        gap = float(ratio.mean() - 1.0)
         variant = column[len(model) + 1:-2]  # the soil, or the D497 row
         rows.append({"model": model, "variant": variant, "dem_over_model_minus_1": gap,
+                     "dem_over_model_minus_1_ci95": float(interval.mean()),
+                     "lowest_condition": float(ratio.min() - 1.0),
+                     "highest_condition": float(ratio.max() - 1.0),
                      "explanation": MODEL_NOTES[model] if abs(gap) > GAP_LIMIT else ""})
     return pd.DataFrame(rows)
 

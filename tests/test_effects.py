@@ -91,12 +91,17 @@ def test_the_surfaces_f_tests_find_a_rake_effect_only_where_there_is_one():
 def test_gaps_above_thirty_percent_are_explained():
     from analysis.study import analytic_gaps
 
-    table = pd.DataFrame({"dem_draft_n": [1000.0, 2000.0], "reece_target_n": [500.0, 1000.0],
+    table = pd.DataFrame({"dem_draft_n": [1000.0, 2000.0], "dem_ci95_n": [100.0, 300.0],
+                          "reece_target_n": [500.0, 1250.0],
                           "reece_failure_angle_target_deg": [30.0, 31.0],
                           "godwin_sweep_bin_soil_n": [1100.0, 2100.0],
                           "godwin_shank_bin_soil_n": [900.0, 1800.0]})  # synthetic
     gaps = analytic_gaps(table).set_index(["model", "variant"])
-    assert gaps.loc[("reece", "target"), "dem_over_model_minus_1"] == pytest.approx(1.0)
+    reece = gaps.loc[("reece", "target")]
+    assert reece.dem_over_model_minus_1 == pytest.approx(0.8)  # 2.0 and 1.6 times the model
+    assert (reece.lowest_condition, reece.highest_condition) == pytest.approx((0.6, 1.0))
+    # the DEM's intervals over the model's drafts, 0.2 and 0.24, averaged
+    assert reece.dem_over_model_minus_1_ci95 == pytest.approx(0.22)
     assert "wide blade" in gaps.loc[("reece", "target"), "explanation"]
     assert gaps.loc[("godwin_sweep", "bin_soil"), "explanation"] == ""
     assert len(gaps) == 2  # the failure angle and the shank alone are not models
