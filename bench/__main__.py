@@ -29,11 +29,12 @@ from dempipe.config import load_config
 from dempipe.geometry import SweepGeometry
 from dempipe.render import render
 from dempipe.runner import engine_environment
-from dempipe.soil_model import liggghts_material
+from dempipe.soil_model import SKIN_RADII, liggghts_material
 from dempipe.stage import read_context, render_input, run_input
 from dempipe.sweep import study_conditions
 from meshes.tool import make_sweep, metadata_path
 from soil_bin.bed import settle_bed, write_soil_material
+from soil_bin.contexts import PASS_SKIN_RADII
 from soil_bin.passes import place_for_pass, render_pass
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -158,6 +159,8 @@ def pass_overhead(config_path: Path, out: Path, repeats: int) -> dict:
                       "peak_memory_mb": record["peak_memory_mb"]})
         print(f"pass pair {i}: toolkit {record['wall_time_s']:.1f} s, by hand {by_hand:.1f} s",
               file=sys.stderr)
+    skin = skin_comparison(out, context, restart, r_min=config["particles"]["radius_min_m"],
+                           seed=config["seed"], repeats=repeats)
     placement = read_json(metadata_path(out / "tool.stl"))
     drafts = {}
     for ranks in (1, 2):
@@ -183,7 +186,36 @@ def pass_overhead(config_path: Path, out: Path, repeats: int) -> dict:
         "draft_one_rank": drafts[1], "draft_two_ranks": drafts[2],
         "mpi_difference_n": difference, "mpi_combined_ci95_n": combined_ci,
         "mpi_met": difference <= combined_ci,
+        "skin": skin,
     }
+
+
+BUILDS = re.compile(r"Neighbor list builds = (\d+)")
+
+
+def skin_comparison(out: Path, context: dict, restart: Path, *, r_min: float, seed: int,
+                    repeats: int) -> dict:
+    """The pass deck at its own neighbour skin against the same deck at the other decks' (the
+    tool's motion sets a pass's rebuilds; soil_bin.contexts.PASS_SKIN_RADII), alternated:
+    wall times and neighbour-list builds."""
+    decks = {"pass": out / "pass.in", "soil_model": out / "pass_soil_model_skin.in"}
+    render_input("liggghts/pass.in.j2", {**context, "skin": SKIN_RADII * r_min},
+                 decks["soil_model"])
+    runs = {name: [] for name in decks}
+    for i in range(repeats):
+        for name, deck in decks.items():
+            log = out / f"skin_{name}{i}.log"
+            record = run_input(
+                "liggghts", deck, outputs={"force_file": out / f"skin_{name}{i}.txt"},
+                inputs={"restart_file": restart, "tool_file": out / "tool.stl"}, log_path=log,
+                provenance_path=out / f"skin_{name}{i}.provenance.json", seed=seed,
+                time_limit_s=3600)
+            runs[name].append({"wall_s": record["wall_time_s"],
+                               "builds": int(BUILDS.search(log.read_text()).group(1))})
+    ratio = statistics.median(own["wall_s"] / other["wall_s"]
+                              for own, other in zip(runs["pass"], runs["soil_model"]))
+    return {"pass_skin_radii": PASS_SKIN_RADII, "soil_model_skin_radii": SKIN_RADII, "runs": runs,
+            "median_wall_ratio": ratio, "met": ratio < 1.0}
 
 
 def _dag(config_path: Path, folder: Path, cores: int) -> float:
@@ -295,6 +327,9 @@ def pass_rows(pas: dict) -> list:
         ("pass: |draft(2 ranks) - draft(1 rank)| vs combined 95 % CI (N)",
          f"{pas['mpi_difference_n']:.0f} vs {pas['mpi_combined_ci95_n']:.0f}", "within",
          pas["mpi_met"]),
+        (f"pass: wall time at its skin ({pas['skin']['pass_skin_radii']:g} r_min) / at the other "
+         f"decks' ({pas['skin']['soil_model_skin_radii']:g} r_min) (median)",
+         f"{pas['skin']['median_wall_ratio']:.3f}", "< 1", pas["skin"]["met"]),
     ]
 
 

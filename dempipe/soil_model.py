@@ -21,6 +21,10 @@ def liggghts_seeds(seed: int, count: int) -> list[int]:
     return primes
 
 
+# the neighbour skin in smallest radii, of every deck but the passes (soil_bin.contexts)
+SKIN_RADII = 0.2
+
+
 def soil_model_context(particles: dict, contact_cfg: dict, model: dict, timestep: float, *,
                        wall_friction: float) -> dict:
     """Context of ``liggghts/soil_model.in.j2``, shared by the fill, the passes and the shear box.
@@ -51,7 +55,7 @@ def soil_model_context(particles: dict, contact_cfg: dict, model: dict, timestep
         "adhesion_coefficient": model["adhesion_stiffness_ratio"] * ratio,
         "plasticity_depth": model["plasticity_depth"],
         "timestep": timestep,
-        "skin": 0.2 * particles["radius_min_m"],
+        "skin": SKIN_RADII * particles["radius_min_m"],
     }
 
 
