@@ -8,10 +8,10 @@ from dempipe.soil_model import liggghts_seeds, settle_checks, soil_model_context
 
 # LIGGGHTS rebuilds every neighbour list whenever a mesh node has moved half the skin, so the
 # moving tool, not the soil, sets how often a pass rebuilds: with the soil model's 0.2 r_min,
-# every 9.8 steps at 2 m/s and 5.5 at 4. Half a radius rebuilds 2.4 times less often; on a
-# paper-scale pass it cost 0.78-0.84 of the wall time, and a whole radius cost more again at
-# 4 m/s (longer lists in the pair loop; measured, docs/performance.md). The skin is the
-# neighbour list's, not the contact model's.
+# every 9.8 steps at 2 m/s and 5.5 at 4. Half a radius rebuilds 2.3-2.4 times less often; a
+# paper-scale pass took 0.78-0.84 of the wall time (0.92 in `make bench`, on a busier
+# machine), a whole radius more again at 4 m/s (longer lists in the pair loop; measured,
+# docs/performance.md). The skin is the neighbour list's, not the contact model's.
 PASS_SKIN_RADII = 0.5
 
 
