@@ -26,7 +26,7 @@ SKIN_RADII = 0.2
 
 
 def soil_model_context(particles: dict, contact_cfg: dict, model: dict, timestep: float, *,
-                       wall_friction: float) -> dict:
+                       wall_friction: float, skin_radii: float = SKIN_RADII) -> dict:
     """Context of ``liggghts/soil_model.in.j2``, shared by the fill, the passes and the shear box.
 
     ``model`` is the LIGGGHTS soil (``liggghts_material``): friction, rolling friction and the
@@ -55,7 +55,7 @@ def soil_model_context(particles: dict, contact_cfg: dict, model: dict, timestep
         "adhesion_coefficient": model["adhesion_stiffness_ratio"] * ratio,
         "plasticity_depth": model["plasticity_depth"],
         "timestep": timestep,
-        "skin": SKIN_RADII * particles["radius_min_m"],
+        "skin": skin_radii * particles["radius_min_m"],
     }
 
 

@@ -4,7 +4,8 @@ derived from a validated config and the calibrated LIGGGHTS soil."""
 from __future__ import annotations
 
 from dempipe import contact
-from dempipe.soil_model import liggghts_seeds, settle_checks, soil_model_context, timestep
+from dempipe.soil_model import (SKIN_RADII, liggghts_seeds, settle_checks, soil_model_context,
+                                timestep)
 
 # LIGGGHTS rebuilds every neighbour list whenever a mesh node has moved half the skin, so the
 # moving tool, not the soil, sets how often a pass rebuilds: with the soil model's 0.2 r_min,
@@ -16,11 +17,11 @@ PASS_SKIN_RADII = 0.5
 
 
 def bin_context(particles: dict, contact_cfg: dict, model: dict, bin_cfg: dict,
-                timestep: float) -> dict:
+                timestep: float, skin_radii: float = SKIN_RADII) -> dict:
     """The soil model with the tool's friction, and the bin's walls (``liggghts/bin.in.j2``)."""
     return {
         **soil_model_context(particles, contact_cfg, model, timestep,
-                             wall_friction=contact_cfg["tool_friction"]),
+                             wall_friction=contact_cfg["tool_friction"], skin_radii=skin_radii),
         "length": bin_cfg["length_m"],
         "width": bin_cfg["width_m"],
     }
@@ -120,8 +121,7 @@ def pass_context(particles: dict, contact_cfg: dict, model: dict, bin_cfg: dict,
     # never coarser than asked: 1 kHz asked gives 1 kHz or finer
     output_every = max(1, int(output_interval_s / dt + 1e-9))
     return {
-        **bin_context(particles, contact_cfg, model, bin_cfg, dt),
-        "skin": PASS_SKIN_RADII * particles["radius_min_m"],
+        **bin_context(particles, contact_cfg, model, bin_cfg, dt, skin_radii=PASS_SKIN_RADII),
         "speed": speed,
         "front_start": front_start,
         "steps": steps,
