@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import sys
 import threading
 import warnings
@@ -57,3 +58,38 @@ def test_jobs_in_threads_leave_the_process_as_they_found_it(tmp_path):
     release["b"].set()
     second.join(10)
     assert sys.stdout is original_stdout and warnings.showwarning is original_hook
+
+
+def test_only_the_jobs_own_thread_writes_to_its_log(tmp_path, capsys):
+    # An engine job's output reader (another thread) may hold sys.stderr from while a job log
+    # was open and write through it after the log is closed: its lines, warnings and log
+    # records must go where they went before, never into the job's (closed) log.
+    path = tmp_path / "job.log"
+    inside, done, errors = threading.Event(), threading.Event(), []
+
+    def reader():
+        inside.wait(10)
+        stream = sys.stderr
+        try:
+            print("reader during the job", file=stream, flush=True)
+            logging.getLogger("reader").warning("reader record")
+            done.wait(10)
+            print("reader after the job", file=stream, flush=True)
+        except Exception as exc:  # noqa: BLE001 - the test reports any
+            errors.append(exc)
+
+    thread = threading.Thread(target=reader)
+    thread.start()
+    with job_log(path, "pass_draft"):
+        print("the job's own line")
+        logging.getLogger("job").warning("the job's own record")
+        inside.set()
+        thread.join(0.5)
+    done.set()
+    thread.join(10)
+    text = path.read_text()
+    assert errors == []
+    assert "the job's own line" in text and "the job's own record" in text
+    assert "reader" not in text
+    err = capsys.readouterr().err
+    assert "reader during the job" in err and "reader after the job" in err
