@@ -154,7 +154,11 @@ def _size_study(study: dict, table_path) -> dict:
                          f"and phi by {entry['friction_angle_change_deg']:.2f} +- "
                          f"{entry['friction_angle_change_ci95_deg']:.2f} deg: the intervals are "
                          "wider than the tolerance, so these specimens cannot show whether they "
-                         "are representative.")
+                         "are representative. Narrowing them to it would take about "
+                         f"{entry['specimens_per_stress_to_resolve']} specimens per stress at "
+                         f"each size, {entry['engine_time_to_resolve_s'] / 3600:.0f} h of "
+                         "engine time (projected from these runs' own times; an upper "
+                         "estimate).")
         else:
             words.append(f"{test}: {entry['particles']} particles are "
                          + ("" if entry["representative"] else "NOT ") + "representative.")

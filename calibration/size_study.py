@@ -7,7 +7,11 @@ specimens at every stress, one pooled Coulomb fit per test and size. The factor-
 are iteration 0's own calibration specimens. A size is representative when doubling its
 particles moves c by less than the calibration's cohesion tolerance and phi by less than its
 friction-angle tolerance; the difference carries the two fits' intervals, and where those
-are wider than the tolerance the study says it cannot tell.
+are wider than the tolerance the study says it cannot tell, and what telling would take: a
+half-width falls as one over the root of the specimen count, so the count that narrows both
+to the tolerance is the present one times the larger squared ratio of half-width to
+tolerance (an upper estimate: the t quantile falls too), and its engine time is the measured
+runs' times scaled alike.
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ from dempipe.specimen_size import shear_box_geometry, solid_volume
 
 TABLE_COLUMNS = ("test", "particles", "particle_factor", "specimen_side_largest_diameters", "points",
                  "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",
-                 "friction_angle_ci95_deg")
+                 "friction_angle_ci95_deg", "engine_time_s")
 
 
 def strength_table(test: str, runs: list[tuple[float, str]]) -> pd.DataFrame:
@@ -45,15 +49,18 @@ def specimen_side(test: str, table: pd.DataFrame, particles: int, particle_dict:
     return shear_box_geometry(particle_dict, particles)["side"]
 
 
-def write_size_fit(test: str, runs: list[tuple[float, str]], table_path, fit_path, *,
-                   particles: int, particle_factor: float, particle_dict: dict) -> dict:
-    """One test at one size: its peaks table and pooled Coulomb fit."""
+def write_size_fit(test: str, runs: list[tuple[float, str]], provenance_paths, table_path,
+                   fit_path, *, particles: int, particle_factor: float,
+                   particle_dict: dict) -> dict:
+    """One test at one size: its peaks table and pooled Coulomb fit, and the engine time of
+    its runs (their provenance records' wall times)."""
     table = strength_table(test, runs)
     write_csv(table_path, table)
     side = specimen_side(test, table, particles, particle_dict)
     fit = {"test": test, "particles": particles, "particle_factor": particle_factor,
            "specimen_side_largest_diameters": side / (2 * particle_dict["radius_max_m"]),
-           **fit_strength(table, TESTS[test][1]).as_dict()}
+           **fit_strength(table, TESTS[test][1]).as_dict(),
+           "engine_time_s": sum(read_json(p)["wall_time_s"] for p in provenance_paths)}
     write_json(fit_path, fit)
     return fit
 
@@ -63,12 +70,23 @@ def _difference(small: pd.Series, large: pd.Series, value: str, half: str) -> tu
     return float(large[value] - small[value]), math.hypot(small[half], large[half])
 
 
+def resolving_cost(own: pd.Series, doubled: pd.Series, *, cohesion_ratio: float,
+                   friction_angle_ratio: float, specimens_per_stress: int) -> dict:
+    """What narrowing a change's intervals to the tolerance would take (see the module
+    docstring): ``*_ratio`` are half-width over tolerance, ``specimens_per_stress`` the
+    present count at each size."""
+    factor = max(1.0, cohesion_ratio, friction_angle_ratio) ** 2
+    return {"specimens_per_stress_to_resolve": math.ceil(specimens_per_stress * factor),
+            "engine_time_to_resolve_s": factor * (own["engine_time_s"] + doubled["engine_time_s"])}
+
+
 def verdicts(table: pd.DataFrame, *, cohesion_tolerance_pa: float,
-             friction_angle_tolerance_deg: float) -> dict:
+             friction_angle_tolerance_deg: float, specimens_per_stress: int) -> dict:
     """Per test: what doubling the config's specimen (factor 1 -> 2) does to c and phi.
 
     representative: both moves are inside the tolerance. resolved: the moves' 95 % intervals
-    are narrower than the tolerance, so the verdict is a measurement and not noise.
+    are narrower than the tolerance, so the verdict is a measurement and not noise; where they
+    are not, how many specimens and how much engine time would make them so.
     """
     out = {}
     for test, rows in table.groupby("test", sort=False):
@@ -89,11 +107,15 @@ def verdicts(table: pd.DataFrame, *, cohesion_tolerance_pa: float,
                                    and abs(dphi) <= friction_angle_tolerance_deg),
             "resolved": bool(dc_half <= cohesion_tolerance_pa
                              and dphi_half <= friction_angle_tolerance_deg),
+            **resolving_cost(own, doubled, cohesion_ratio=dc_half / cohesion_tolerance_pa,
+                             friction_angle_ratio=dphi_half / friction_angle_tolerance_deg,
+                             specimens_per_stress=specimens_per_stress),
         }
     return out
 
 
-def write_size_study(fit_paths, table_path, summary_path, *, target: dict, settings) -> dict:
+def write_size_study(fit_paths, table_path, summary_path, *, target: dict, settings,
+                     specimens_per_stress: int) -> dict:
     """The size study's table (one row per test and size) and its verdicts."""
     table = pd.DataFrame([read_json(p) for p in fit_paths])[list(TABLE_COLUMNS)]
     table = table.sort_values(["test", "particles"], ignore_index=True, kind="stable")
@@ -104,7 +126,8 @@ def write_size_study(fit_paths, table_path, summary_path, *, target: dict, setti
         "target_friction_angle_deg": target["friction_angle_deg"],
         "tests": verdicts(
             table, cohesion_tolerance_pa=settings.cohesion_tolerance_pa(target["cohesion_pa"]),
-            friction_angle_tolerance_deg=settings.friction_angle_tolerance_deg),
+            friction_angle_tolerance_deg=settings.friction_angle_tolerance_deg,
+            specimens_per_stress=specimens_per_stress),
     }
     write_json(summary_path, summary)
     return summary

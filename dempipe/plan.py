@@ -253,6 +253,11 @@ class Plan:
         return [(info["stress"], f"{folder}/{name}/{SPECIMEN_RESULT[test]}")
                 for name, info in self.size_specimens[test][int(particles)].items()]
 
+    def size_run_provenance(self, test: str, particles) -> list[str]:
+        """The provenance record beside each of ``size_runs``' result files."""
+        return [str(Path(path).with_name("provenance.json"))
+                for _, path in self.size_runs(test, particles)]
+
     @functools.cached_property
     def size_fits(self) -> list[str]:
         return [f"{self.out}/size_study/{test}/particles~{n}/fit.json"

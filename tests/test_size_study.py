@@ -9,6 +9,7 @@ import pytest
 
 from calibration.loop import Settings
 from dempipe.specimen_size import shear_box_geometry
+from analysis.report import _size_study
 from calibration.size_study import specimen_side, verdicts, write_size_study
 from dempipe.plan import particle_counts, specimens
 from dempipe.atomic import read_json, write_json
@@ -57,7 +58,7 @@ def _row(test, factor, c, c_half, phi, phi_half):
     return {"test": test, "particles": round(400 * factor), "particle_factor": factor,
             "specimen_side_largest_diameters": 6.3 * factor ** (1 / 3), "points": 9,
             "cohesion_pa": c, "cohesion_ci95_pa": c_half, "friction_angle_deg": phi,
-            "friction_angle_ci95_deg": phi_half}
+            "friction_angle_ci95_deg": phi_half, "engine_time_s": 500.0 * factor}
 
 
 def test_verdicts_tell_representative_unrepresentative_and_unresolved_apart():
@@ -67,12 +68,20 @@ def test_verdicts_tell_representative_unrepresentative_and_unresolved_apart():
         _row("noisy", 1, 7000, 3000, 32.0, 3.0), _row("noisy", 2, 7100, 3000, 32.2, 3.0),
         _row("incomplete", 0.5, 7000, 200, 32.0, 0.3), _row("incomplete", 1, 7000, 200, 32.0, 0.3),
     ])
-    out = verdicts(table, cohesion_tolerance_pa=706.5, friction_angle_tolerance_deg=1.0)
+    out = verdicts(table, cohesion_tolerance_pa=706.5, friction_angle_tolerance_deg=1.0,
+                   specimens_per_stress=3)
     assert out["steady"]["representative"] and out["steady"]["resolved"]
+    # resolved already: no more specimens than it has, no more time than it took
+    assert out["steady"]["specimens_per_stress_to_resolve"] == 3
+    assert out["steady"]["engine_time_to_resolve_s"] == pytest.approx(500 + 1000)
     assert out["steady"]["cohesion_change_pa"] == pytest.approx(300)
     assert out["steady"]["cohesion_change_ci95_pa"] == pytest.approx(200 * math.sqrt(2))
     assert not out["drifting"]["representative"] and out["drifting"]["resolved"]
     assert out["noisy"]["representative"] and not out["noisy"]["resolved"]
+    # c decides: its change's half-width, 3000 sqrt(2) Pa, is 6.0 tolerances; phi's 4.2
+    factor = (3000 * math.sqrt(2) / 706.5) ** 2
+    assert out["noisy"]["specimens_per_stress_to_resolve"] == math.ceil(3 * factor) == 109
+    assert out["noisy"]["engine_time_to_resolve_s"] == pytest.approx(1500 * factor)
     assert "incomplete" not in out  # no doubled size to judge by
 
 
@@ -84,8 +93,22 @@ def test_size_study_files(tmp_path):
         write_json(fits[-1], {**row, "r_squared": 0.99})
     settings = Settings(1.0, 0.1, 0.0, 1.0, 0.1, 10.0)
     write_size_study(fits, tmp_path / "t.csv", tmp_path / "s.json",
-                     target={"cohesion_pa": 7065, "friction_angle_deg": 32}, settings=settings)
+                     target={"cohesion_pa": 7065, "friction_angle_deg": 32}, settings=settings,
+                     specimens_per_stress=3)
     assert list(pd.read_csv(tmp_path / "t.csv").particles) == [400, 800]
     verdict = read_json(tmp_path / "s.json")["tests"]["yade_triaxial"]
     assert verdict["cohesion_tolerance_pa"] == pytest.approx(706.5)
     assert verdict["representative"]
+
+
+def test_the_report_says_what_resolving_an_unresolved_size_would_take(tmp_path):
+    table = pd.DataFrame([_row("yade_triaxial", 1, 7000, 3000, 32.0, 3.0),
+                          _row("yade_triaxial", 2, 7100, 3000, 32.2, 3.0)])
+    table.to_csv(tmp_path / "size_study.csv", index=False)
+    study = {"micro_parameters": "iteration 0",
+             "tests": verdicts(table, cohesion_tolerance_pa=706.5,
+                               friction_angle_tolerance_deg=1.0, specimens_per_stress=3)}
+    text = str(_size_study(study, tmp_path / "size_study.csv"))
+    assert "cannot show whether they are representative" in text
+    # 109 specimens per stress; 36 times the runs' 1500 s of engine time is 15 h
+    assert "about 109 specimens per stress at each size, 15 h of engine time" in text

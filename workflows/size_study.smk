@@ -7,29 +7,20 @@ from calibration.size_study import write_size_fit, write_size_study
 
 rule size_fit:
     input:
-        lambda wildcards: [path for _, path in PLAN.size_runs(wildcards.size_test, wildcards.particles)],
+        runs=lambda wildcards: [path for _, path in PLAN.size_runs(wildcards.size_test, wildcards.particles)],
+        provenance=lambda wildcards: PLAN.size_run_provenance(wildcards.size_test, wildcards.particles),
     output:
         table=f"{OUT}/size_study/{{size_test}}/particles~{{particles}}/strength.csv",
         fit=f"{OUT}/size_study/{{size_test}}/particles~{{particles}}/fit.json",
     params:
         runs=lambda wildcards: PLAN.size_runs(wildcards.size_test, wildcards.particles),
-        factor=lambda wildcards: int(wildcards.particles) / CFG[TESTS[wildcards.size_test][1]]["specimen_particles"],
+        factor=lambda wildcards: round(int(wildcards.particles) / CFG[TESTS[wildcards.size_test][1]]["specimen_particles"], 6),
+        particle_count=lambda wildcards: int(wildcards.particles),
         particles=CFG["particles"],
     log:
         f"{OUT}/logs/size_fit/{{size_test}}/particles~{{particles}}.log",
     run:
-        logged(
-            log[0],
-            rule,
-            write_size_fit,
-            wildcards.size_test,
-            params.runs,
-            output.table,
-            output.fit,
-            particles=int(wildcards.particles),
-            particle_factor=round(params.factor, 6),
-            particle_dict=params.particles,
-        )
+        logged(log[0], rule, write_size_fit, wildcards.size_test, params.runs, input.provenance, output.table, output.fit, particles=params.particle_count, particle_factor=params.factor, particle_dict=params.particles)
 
 
 rule size_study:
@@ -41,10 +32,11 @@ rule size_study:
     params:
         target=TARGET,
         settings=SETTINGS["yade"],
+        specimens_per_stress=CFG["calibration"]["specimens_per_stress"],
     log:
         f"{OUT}/logs/size_study.log",
     run:
-        logged(log[0], rule, write_size_study, input, output.table, output.summary, target=params.target, settings=params.settings)
+        logged(log[0], rule, write_size_study, input, output.table, output.summary, target=params.target, settings=params.settings, specimens_per_stress=params.specimens_per_stress)
 
 
 rule figure_size_study:
