@@ -77,10 +77,10 @@ shear_box:
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
   # Not held to the triaxial's 1e-3: at 0.01 m/s over the 0.47 m specimen (a nominal 0.021
-  # 1/s) I = 2.3e-3 at 1 kPa and 7.4e-4 at 10 kPa. Half the speed moved six paired 1 kPa
-  # strengths by -5.3 +- 5.5 % (p = 0.056; measured, docs/physics.md): not resolved, five of
-  # six lower; the estimate is worth about 310 Pa of c. Meeting 1e-3 would cost the LIGGGHTS
-  # round 2.35 times.
+  # 1/s) I = 2.3e-3 at 1 kPa and 7.4e-4 at 10 kPa. Half the speed moved twelve paired 1 kPa
+  # strengths by -5.0 +- 4.8 % (p = 0.042; measured, docs/physics.md): at half this rate the
+  # calibrated c would read 6.2 kPa, -12 %, outside its tolerance. Meeting 1e-3 would cost
+  # the LIGGGHTS round 2.35 times.
   max_inertial_number: 2.5e-3
 
 calibration:
