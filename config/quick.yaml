@@ -91,7 +91,8 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # with no trend in phi, so 9 specimens of 300 spheres leave phi to the seeds' scatter; the
   # point is placed where one draw of it met the tolerance. At friction 0.02 and 0.055 one box
   # (1 kPa, seed 3) failed: after the compaction its lid stopped 2.2 mm up, reading -216 N
-  # where +180 N was sought, and did not move again (docs/physics.md).
+  # where +180 N was sought, and did not move again: the walls' viscous normal force pulls
+  # on separating spheres (hooke/stiffness without limitForce; docs/physics.md, measured).
   friction: 0.03
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
