@@ -90,17 +90,23 @@ def interval_within_tolerance(result: dict, target: dict, settings: Settings) ->
                 and dc + half_c <= settings.cohesion_tolerance_fraction)
 
 
+def tolerance_scale(*ratios: float) -> float:
+    """How many times the specimens would shrink every 95 % half-width to its tolerance, given
+    each half-width over its tolerance: a half-width falls as one over the root of the count.
+    The t quantile falls too, so the scale is an upper estimate."""
+    return max(ratios) ** 2
+
+
 def specimens_for_tolerance(result: dict, target: dict, settings: Settings) -> int | None:
     """How many specimens the fit would need for both 95 % half-widths to shrink to the
-    tolerance, at the scatter it has: a half-width falls as one over the root of the count.
-    The t quantile falls too, so the count is an upper estimate. None when an interval is
+    tolerance, at the scatter it has (``tolerance_scale``). None when an interval is
     unknown."""
     half_phi, half_c = _half_widths(result, target, settings)
     ratios = (half_phi / settings.friction_angle_tolerance_deg,
               half_c / settings.cohesion_tolerance_fraction)
     if not all(math.isfinite(ratio) for ratio in ratios):
         return None
-    return math.ceil(result["points"] * max(ratios) ** 2)
+    return math.ceil(result["points"] * tolerance_scale(*ratios))
 
 
 def score(result: dict, target: dict, settings: Settings) -> float:

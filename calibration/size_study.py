@@ -7,11 +7,9 @@ specimens at every stress, one pooled Coulomb fit per test and size. The factor-
 are iteration 0's own calibration specimens. A size is representative when doubling its
 particles moves c by less than the calibration's cohesion tolerance and phi by less than its
 friction-angle tolerance; the difference carries the two fits' intervals, and where those
-are wider than the tolerance the study says it cannot tell, and what telling would take: a
-half-width falls as one over the root of the specimen count, so the count that narrows both
-to the tolerance is the present one times the larger squared ratio of half-width to
-tolerance (an upper estimate: the t quantile falls too), and its engine time is the measured
-runs' times scaled alike.
+are wider than the tolerance the study says it cannot tell, and what telling would take: the
+present count of specimens and the measured runs' engine time, both scaled by
+``calibration.loop.tolerance_scale`` (an upper estimate).
 """
 
 from __future__ import annotations
@@ -21,6 +19,7 @@ import math
 import pandas as pd
 
 from calibration.iteration import fit_strength
+from calibration.loop import tolerance_scale
 from calibration.shear_box import shear_strength_table
 from calibration.triaxial import runs_table
 from dempipe.atomic import read_json, write_csv, write_json
@@ -75,7 +74,7 @@ def resolving_cost(own: pd.Series, doubled: pd.Series, *, cohesion_ratio: float,
     """What narrowing a change's intervals to the tolerance would take (see the module
     docstring): ``*_ratio`` are half-width over tolerance, ``specimens_per_stress`` the
     present count at each size."""
-    factor = max(1.0, cohesion_ratio, friction_angle_ratio) ** 2
+    factor = max(1.0, tolerance_scale(cohesion_ratio, friction_angle_ratio))
     return {"specimens_per_stress_to_resolve": math.ceil(specimens_per_stress * factor),
             "engine_time_to_resolve_s": factor * (own["engine_time_s"] + doubled["engine_time_s"])}
 
