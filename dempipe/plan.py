@@ -18,6 +18,7 @@ from pathlib import Path
 from dempipe.config import study_values
 from dempipe.contact import mean_radius
 from dempipe.naming import run_name
+from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
 
@@ -38,6 +39,9 @@ CALIBRATION_SECTIONS = {
     "yade": ("seed", "particles", "contact", "bond", "triaxial", "calibration"),
     "liggghts": ("seed", "particles", "contact", "liggghts_soil", "shear_box", "fill", "calibration"),
 }
+# the template of each engine's calibration test: its text, and that of every template it
+# includes, is part of the calibration's key, so a changed deck is calibrated anew
+CALIBRATION_TEMPLATES = {"yade": "yade/triaxial.py.j2", "liggghts": "liggghts/shear_box.in.j2"}
 # calibration keys that steer the YADE loop alone: a change to one leaves the LIGGGHTS soil
 YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_min",
                   "bond_strength_scale_max")
@@ -87,7 +91,8 @@ def sized(section: dict, specimen: dict) -> dict:
 
 
 def calibration_key(config: dict, engine: str, target: dict) -> str:
-    """12 hex digits of the SHA-256 of what the engine's calibration depends on."""
+    """12 hex digits of the SHA-256 of what the engine's calibration depends on: its config
+    sections, its target and its test's templates."""
     def kept(section, values):
         if not isinstance(values, dict):
             return values
@@ -97,7 +102,9 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
 
     basis = {section: kept(section, config[section])
              for section in CALIBRATION_SECTIONS[engine] if section in config}
-    text = json.dumps({**basis, "target": target}, sort_keys=True, default=str)
+    text = json.dumps({**basis, "target": target,
+                       "templates": templates_sha256(CALIBRATION_TEMPLATES[engine])},
+                      sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
 
 

@@ -8,13 +8,16 @@ passes. Undefined names are errors (StrictUndefined), never empty strings.
 
 from __future__ import annotations
 
+import functools
 import hashlib
+import json
 import math
 import numbers
 import re
 from pathlib import Path
 
 import jinja2
+import jinja2.meta
 
 from dempipe.atomic import write_text
 
@@ -44,9 +47,9 @@ def _finalize(value):
                       "of letters, digits and _ . + / - are allowed")
 
 
-def _environment() -> jinja2.Environment:
+def _environment(directory: Path = TEMPLATE_DIR) -> jinja2.Environment:
     return jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)),
+        loader=jinja2.FileSystemLoader(str(directory)),
         undefined=jinja2.StrictUndefined,
         finalize=_finalize,
         keep_trailing_newline=True,
@@ -75,3 +78,28 @@ def render_to(template: str, context: dict, out: str | Path) -> str:
 
 def sha256_text(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def template_sources(root: str, directory: Path = TEMPLATE_DIR) -> dict[str, str]:
+    """``root`` and every template it includes, at any depth: name -> source text. A name
+    built while rendering (``{% include "yade/triaxial_" ~ boundary ~ ".py.j2" %}``) may be
+    any template beside the one that builds it, so all of those count."""
+    env = _environment(directory)
+    sources, waiting = {}, [root]
+    while waiting:
+        name = waiting.pop()
+        if name in sources:
+            continue
+        sources[name] = env.loader.get_source(env, name)[0]
+        folder = Path(name).parent
+        for included in jinja2.meta.find_referenced_templates(env.parse(sources[name])):
+            waiting += [included] if included is not None else [
+                other for other in env.list_templates() if Path(other).parent == folder]
+    return sources
+
+
+@functools.lru_cache
+def templates_sha256(root: str, directory: Path = TEMPLATE_DIR) -> str:
+    """The sha256 of ``root``'s templates (``template_sources``): it changes with any line
+    that any of them would render. Read once a process (a plan asks for it at every path)."""
+    return sha256_text(json.dumps(template_sources(root, directory), sort_keys=True))

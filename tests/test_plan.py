@@ -8,7 +8,7 @@ import re
 import pytest
 
 from dempipe.config import validate_config
-from dempipe.plan import FIGURE, PROVENANCE, Plan, prefixed
+from dempipe.plan import CALIBRATION_TEMPLATES, FIGURE, PROVENANCE, Plan, prefixed
 
 
 @pytest.fixture
@@ -221,3 +221,12 @@ def test_configs_on_one_soil_share_their_calibrations(quick_raw):
     # another target is another calibration
     target = Plan.from_config(base.cfg, out="results/x", target={"cohesion_pa": 1.0})
     assert target.calibration_key("yade") != Plan.from_config(base.cfg, out="r").calibration_key("yade")
+
+
+def test_a_calibration_is_keyed_by_its_tests_templates(quick_raw, monkeypatch):
+    base = plan_of(copy.deepcopy(quick_raw))
+    keys = {engine: base.calibration_key(engine) for engine in ("yade", "liggghts")}
+    # another deck for the LIGGGHTS test (the column shares the box's specimen, not its lid)
+    monkeypatch.setitem(CALIBRATION_TEMPLATES, "liggghts", "liggghts/column.in.j2")
+    assert base.calibration_key("liggghts") != keys["liggghts"]
+    assert base.calibration_key("yade") == keys["yade"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import shutil
 
 import numpy as np
 import pytest
@@ -12,7 +13,8 @@ import pytest
 from calibration.materials import initial_micro, yade_material
 from calibration.shear_box import liggghts_shear_box_context, shear_box_context
 from calibration.triaxial import triaxial_context
-from dempipe.render import RenderError, render, render_to
+from dempipe.render import (TEMPLATE_DIR, RenderError, render, render_to, template_sources,
+                            templates_sha256)
 from dempipe.soil_model import liggghts_material, liggghts_seeds
 from dempipe.specimen_size import shear_box_geometry
 from soil_bin.contexts import corrected_density, densify_context, fill_context, pass_context
@@ -253,3 +255,22 @@ def test_liggghts_seeds_are_distinct_primes_over_10000():
     assert len(set(seeds)) == 6
     assert all(s > 10000 and all(s % d for d in range(2, int(s**0.5) + 1)) for s in seeds)
     assert liggghts_seeds(3, 6) == seeds and liggghts_seeds(4, 6) != seeds
+
+
+def test_a_templates_digest_follows_every_template_it_includes(tmp_path):
+    # the LIGGGHTS box includes the specimen, which includes the soil model and the lid
+    assert set(template_sources("liggghts/shear_box.in.j2")) == {
+        "liggghts/shear_box.in.j2", "liggghts/specimen.in.j2", "liggghts/lid.in.j2",
+        "liggghts/soil_model.in.j2"}
+    # a name built while rendering may be any template beside its includer
+    assert {"yade/triaxial_walls.py.j2", "yade/triaxial_periodic.py.j2"} <= set(
+        template_sources("yade/triaxial.py.j2"))
+    # one line changed two includes down is another digest
+    same, changed = tmp_path / "same", tmp_path / "changed"
+    for copy in (same, changed):
+        shutil.copytree(TEMPLATE_DIR, copy)
+    lid = changed / "liggghts" / "lid.in.j2"
+    lid.write_text(lid.read_text() + "# one more line\n")
+    digest = templates_sha256("liggghts/shear_box.in.j2")
+    assert templates_sha256("liggghts/shear_box.in.j2", same) == digest
+    assert templates_sha256("liggghts/shear_box.in.j2", changed) != digest
