@@ -143,6 +143,14 @@ def quasi_static_words(quasi_static: dict) -> str:
     return "Loading rate: " + "; ".join(parts) + "."
 
 
+def _duration(seconds: float) -> str:
+    """Engine time in words: whole hours from 10 h, tenths of an hour from 1 h, else minutes."""
+    hours = seconds / 3600
+    if hours >= 10:
+        return f"{hours:.0f} h"
+    return f"{hours:.1f} h" if hours >= 1 else f"{seconds / 60:.0f} min"
+
+
 def _size_study(study: dict, table_path) -> dict:
     """The size study's fits and, per test, what doubling the config's specimen does."""
     verdicts = pd.DataFrame([{"test": test, **entry} for test, entry in study["tests"].items()])
@@ -156,7 +164,7 @@ def _size_study(study: dict, table_path) -> dict:
                          "wider than the tolerance, so these specimens cannot show whether they "
                          "are representative. Narrowing them to it would take about "
                          f"{entry['specimens_per_stress_to_resolve']} specimens per stress at "
-                         f"each size, {entry['engine_time_to_resolve_s'] / 3600:.0f} h of "
+                         f"each size, {_duration(entry['engine_time_to_resolve_s'])} of "
                          "engine time (projected from these runs' own times; an upper "
                          "estimate).")
         else:

@@ -112,3 +112,9 @@ def test_the_report_says_what_resolving_an_unresolved_size_would_take(tmp_path):
     assert "cannot show whether they are representative" in text
     # 109 specimens per stress; 36 times the runs' 1500 s of engine time is 15 h
     assert "about 109 specimens per stress at each size, 15 h of engine time" in text
+    # a small study's 80 s of runs: 109/3 times that is 48 min, in minutes, not "0 h"
+    quick = table.assign(engine_time_s=40.0)
+    quick.to_csv(tmp_path / "size_study.csv", index=False)
+    study["tests"] = verdicts(quick, cohesion_tolerance_pa=706.5, friction_angle_tolerance_deg=1.0,
+                              specimens_per_stress=3)
+    assert "48 min of engine time" in str(_size_study(study, tmp_path / "size_study.csv"))
