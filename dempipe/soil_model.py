@@ -81,35 +81,6 @@ def pull_off_context(particles: dict, contact_cfg: dict, model: dict, *, radius:
     }
 
 
-def wall_contact_context(particles: dict, contact_cfg: dict, model: dict, *, radius: float,
-                         max_overlap: float) -> dict:
-    """Context of ``liggghts/wall_contact.in.j2``: a sphere of ``radius`` pressed into the
-    floor to ``max_overlap`` and drawn away at the same speed, one at which the dashpot's force
-    (the sphere's mass times gamman times the speed) is half the spring's at ``max_overlap``:
-    leaving, the spring outweighs the dashpot over the deeper half of the overlap only. The
-    time step takes 200 steps over the overlap, so the force is read where the overlap is."""
-    soil = soil_model_context(particles, contact_cfg, model, 1.0, wall_friction=0.0)
-    mass = contact.sphere_mass(radius, particles["density_kg_m3"])
-    speed = 0.5 * soil["kn"] * max_overlap / (mass * soil["gamman"])
-    dt = max_overlap / speed / 200
-    soil["timestep"] = dt
-    gap = 0.1 * max_overlap
-    size = 10 * radius
-    return {
-        **soil,
-        "length": size, "width": size, "height": size,
-        "x": size / 2, "y": size / 2, "start_height": radius + gap,
-        "radius": radius,
-        "diameter": 2 * radius,
-        "density": particles["density_kg_m3"],
-        "weight": mass * 9.81,
-        "speed": speed,
-        "press_steps": round((max_overlap + gap) / speed / dt),
-        "leave_steps": round((max_overlap + 2 * gap) / speed / dt),
-        "force_file": "force.txt",
-    }
-
-
 def liggghts_material(contact_cfg: dict, liggghts_soil: dict, micro: dict) -> dict:
     """The LIGGGHTS soil for calibrated micro-parameters: the friction, and the cohesion scale
     as a factor on the plasticity depth (a saturated contact's pull-off is proportional to it)."""

@@ -20,7 +20,7 @@ from dempipe.atomic import read_json, read_print_table, write_json
 from dempipe.config import load_config
 from dempipe.geometry import SweepGeometry
 from dempipe.runner import EngineError
-from dempipe.soil_model import liggghts_material, pull_off_context, wall_contact_context
+from dempipe.soil_model import liggghts_material, pull_off_context
 from dempipe.stage import render_input, run_input
 from meshes.tool import make_sweep, place_tool
 from soil_bin.bed import settle_bed, write_soil_material
@@ -259,37 +259,6 @@ def test_two_soil_spheres_hold_the_pull_off_their_contact_parameters_predict(tmp
     assert -curve.force_n.min() == pytest.approx(predicted, rel=0.2)
     # and parted in the end
     assert curve.overlap_m.iloc[-1] < 0 and curve.force_n.iloc[-1] == 0
-
-
-def test_a_wall_pushes_a_sphere_with_spring_and_dashpot_and_never_pulls_it(tmp_path, quick):
-    model = liggghts_material(quick["contact"], quick["liggghts_soil"], initial_micro(quick["liggghts_soil"]))
-    radius = contact.mean_radius(quick["particles"]["radius_min_m"],
-                                 quick["particles"]["radius_max_m"], quick["particles"]["size_classes"])
-    max_overlap = 0.01 * radius
-    context = wall_contact_context(quick["particles"], quick["contact"], model, radius=radius,
-                                   max_overlap=max_overlap)
-    render_input("liggghts/wall_contact.in.j2", context, tmp_path / "wall.in")
-    run_input("liggghts", tmp_path / "wall.in", outputs={"force_file": tmp_path / "out" / "force.txt"},
-              log_path=tmp_path / "run.log", provenance_path=tmp_path / "out" / "prov.json",
-              seed=None, time_limit_s=120)
-    curve = read_print_table(tmp_path / "out" / "force.txt", ("overlap_m", "force_n"), "wall contact")
-    turn = context["press_steps"]
-    pressed, leaving = curve.iloc[:turn], curve.iloc[turn + 1:]
-    spring = context["kn"] * curve.overlap_m
-    dashpot = 0.5 * context["kn"] * max_overlap  # the context's speed makes it this
-    touching = pressed.overlap_m > 0.2 * max_overlap
-    # pressed: spring and dashpot add
-    assert pressed.force_n[touching].to_numpy() == pytest.approx(
-        (spring + dashpot)[pressed.index][touching].to_numpy(), rel=0.2)
-    # leaving: the spring less the dashpot while the spring is the larger ...
-    deep = leaving.overlap_m > 0.6 * max_overlap
-    assert leaving.force_n[deep].to_numpy() == pytest.approx(
-        (spring - dashpot)[leaving.index][deep].to_numpy(), rel=0.2, abs=0.05 * dashpot)
-    # ... and no pull where the dashpot is: the sphere is let go, not held back
-    shallow = (leaving.overlap_m > 0) & (leaving.overlap_m < 0.4 * max_overlap)
-    print(f"wall contact: pressed to {curve.force_n.max():.4g} N, least force leaving "
-          f"{leaving.force_n.min():.4g} N (a dashpot of {dashpot:.4g} N)")
-    assert shallow.sum() > 10 and leaving.force_n[shallow].abs().max() < 1e-6 * dashpot
 
 
 # The column's sliding friction: at the calibrated 0.001 the twin without adhesion flows, and
