@@ -16,6 +16,7 @@ from calibration.materials import read_micro, specimen, yade_material
 from calibration.mohr import fit_coulomb
 from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, read_table, write_csv, write_json
+from dempipe.plan import CALIBRATION_TEMPLATES
 from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks,
                                 soil_model_context, timestep)
 from dempipe.specimen_size import shear_box_geometry
@@ -174,8 +175,9 @@ def box_meshes(context: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     return meshes
 
 
-# LIGGGHTS inputs built on the shear box's specimen
-LIGGGHTS_SPECIMEN_TEMPLATES = {"shear_box": "liggghts/shear_box.in.j2",
+# LIGGGHTS inputs built on the shear box's specimen; the box is the one the calibration's key
+# hashes
+LIGGGHTS_SPECIMEN_TEMPLATES = {"shear_box": CALIBRATION_TEMPLATES["liggghts"],
                                "column": "liggghts/column.in.j2"}
 
 

@@ -6,6 +6,7 @@ import pandas as pd
 
 from calibration.materials import specimen, yade_material
 from dempipe.atomic import read_json, read_table, write_csv, write_json
+from dempipe.plan import CALIBRATION_TEMPLATES
 from dempipe.stage import prepare_and_run, render_input
 
 CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
@@ -86,8 +87,8 @@ def render_triaxial(micro_path, out, *, seed: int, particles: dict, contact: dic
                     triaxial: dict, pressure: float) -> None:
     """Render the triaxial script of one confining pressure for an iteration's micro-parameters."""
     material = yade_material(particles, contact, bond, read_json(micro_path))
-    render_input("yade/triaxial.py.j2", triaxial_context(seed, particles, material, triaxial,
-                                                         pressure), out)
+    render_input(CALIBRATION_TEMPLATES["yade"], triaxial_context(seed, particles, material,
+                                                                 triaxial, pressure), out)
 
 
 def run_triaxial(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,
