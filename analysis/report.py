@@ -136,10 +136,13 @@ def quasi_static_words(quasi_static: dict) -> str:
         past = (f", above the {QUASI_STATIC_INERTIAL_NUMBER:g} under which a test is usually "
                 "taken as quasi-static" if test["inertial_number"] > QUASI_STATIC_INERTIAL_NUMBER
                 else "")
+        higher = (", each higher stress at the same inertial number (its rate raised with the "
+                  "root of the stress)" if test["rate_with_stress"] == "equal_inertial_number"
+                  else "")
         parts.append(f"{who} ran at inertial number {test['inertial_number']:.2g} (limit "
                      f"{test['max_inertial_number']:g}) at {stress}, "
                      f"{test['at_stress_pa']:g} Pa, at {rate} of {test['rate_1_s']:.3g} 1/s"
-                     f"{rate_note}{past}")
+                     f"{rate_note}{past}{higher}")
     return "Loading rate: " + "; ".join(parts) + "."
 
 

@@ -55,8 +55,12 @@ fill:
 triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one between
   specimen_particles: 600
   confining_pressures_pa: [1000, 4000, 10000]
-  # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3)
+  # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3); 4 and 10 kPa
+  # load at 2 and 3.16 times the rate, the same inertial number, in 0.53 and 0.34 of the
+  # steps: on the same specimens their peaks moved by -0.14 +- 1.42 % and +0.20 +- 2.49 %
+  # (six seeds each, 95 %; measured, docs/physics.md)
   strain_rate_1_s: 0.009
+  rate_with_pressure: equal_inertial_number
   # the starting soil peaked at 1.6-8 % strain at these stresses, and one specimen of 27 was
   # still hardening at 10 % (size study, measured): the test goes on to 15 %
   max_axial_strain: 0.15

@@ -61,8 +61,8 @@ fill:
 triaxial:
   specimen_particles: 600
   confining_pressures_pa: [1000, 4000, 10000]   # Table 2's 1 and 10 kPa and one between
-  # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3)
-  strain_rate_1_s: 0.009
+  strain_rate_1_s: 0.009          # as config/paper.yaml
+  rate_with_pressure: equal_inertial_number
   max_axial_strain: 0.15
   boundary: periodic              # as config/paper.yaml: the bed's porosity, no wall layer
   consolidation_friction: 0.1

@@ -156,7 +156,16 @@ properties:
         minItems: 1
         maxItems: 20
         items: {type: number, minimum: 10, maximum: 1.0e+8}
-      strain_rate_1_s: {type: number, minimum: 1.0e-6, maximum: 10, description: Axial strain rate.}
+      strain_rate_1_s: {type: number, minimum: 1.0e-6, maximum: 10, description: Axial strain rate (at the lowest confining pressure under rate_with_pressure equal_inertial_number).}
+      rate_with_pressure:
+        description: >-
+          constant: every confining pressure loads at strain_rate_1_s. equal_inertial_number:
+          the lowest pressure loads at strain_rate_1_s and each higher one at strain_rate_1_s
+          x sqrt(sigma3 / lowest sigma3), so every test runs at the inertial number of the
+          lowest (the one max_inertial_number checks), and the higher pressures, no further
+          from quasi-static loading, finish sooner.
+        enum: [constant, equal_inertial_number]
+        default: constant
       max_axial_strain: {type: number, minimum: 0.001, maximum: 0.5, description: Loading ends at this axial strain.}
       max_inertial_number:
         description: Largest inertial number rate*d*sqrt(rho/sigma3) accepted as quasi-static.

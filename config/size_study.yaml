@@ -61,8 +61,8 @@ fill:
 triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one between
   specimen_particles: 600
   confining_pressures_pa: [1000, 4000, 10000]
-  # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3)
-  strain_rate_1_s: 0.009
+  strain_rate_1_s: 0.009          # as config/paper.yaml
+  rate_with_pressure: equal_inertial_number
   # the starting soil peaked at 1.6-8 % strain at these stresses, and one specimen of 27 was
   # still hardening at 10 % (size study, measured): the test goes on to 15 %
   max_axial_strain: 0.15

@@ -211,18 +211,21 @@ def _cross_checks(config: dict) -> list[str]:
 def quasi_static(particles: dict, triaxial: dict, shear_box: dict, factor: float = 1.0) -> dict:
     """Each virtual test's inertial number at its lowest stress, with its rate and its limit:
     the triaxial's at its axial strain rate, the box's at its frame speed over the specimen's
-    height (in the box of ``factor`` times the config's spheres)."""
+    height (in the box of ``factor`` times the config's spheres); and whether the higher
+    stresses load at that inertial number too (``equal_inertial_number``) or at the same rate,
+    so at a lower one (``constant``)."""
     diameter = particles["radius_min_m"] + particles["radius_max_m"]
     box = {**shear_box, "specimen_particles": round(factor * shear_box["specimen_particles"])}
     tests = {"triaxial": (triaxial, triaxial["strain_rate_1_s"],
-                          triaxial["confining_pressures_pa"]),
+                          triaxial["confining_pressures_pa"], triaxial["rate_with_pressure"]),
              "shear_box": (shear_box, shear_box_rate(particles, box),
-                           shear_box["normal_stresses_pa"])}
+                           shear_box["normal_stresses_pa"], "constant")}
     return {name: {"rate_1_s": rate, "at_stress_pa": min(stresses),
                    "inertial_number": inertial_number(rate, diameter, particles["density_kg_m3"],
                                                       min(stresses)),
-                   "max_inertial_number": section["max_inertial_number"]}
-            for name, (section, rate, stresses) in tests.items()}
+                   "max_inertial_number": section["max_inertial_number"],
+                   "rate_with_stress": with_stress}
+            for name, (section, rate, stresses, with_stress) in tests.items()}
 
 
 def _quasi_static_checks(particles: dict, triaxial: dict, shear_box: dict,

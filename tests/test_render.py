@@ -82,6 +82,23 @@ def test_triaxial_script_matches_golden(quick):
     check_golden("triaxial_quick.py", triaxial_script(quick, 10000.0))
 
 
+@pytest.mark.parametrize("mode", ["constant", "equal_inertial_number"])
+def test_the_rendered_strain_rates_hold_the_inertial_number_their_mode_asks(quick, mode):
+    """Read back from the scripts: equal_inertial_number gives every pressure the lowest
+    one's inertial number (and its rate); constant lets it fall as sqrt(1/sigma3)."""
+    triaxial = {**quick["triaxial"], "rate_with_pressure": mode,
+                "confining_pressures_pa": [1000.0, 4000.0, 10000.0]}
+    config = {**quick, "triaxial": triaxial}
+    rates = {p: float(re.search(r"^STRAIN_RATE = (\S+)$", triaxial_script(config, p), re.M)[1])
+             for p in triaxial["confining_pressures_pa"]}
+    inertial = {p: rate / math.sqrt(p) for p, rate in rates.items()}  # up to d sqrt(rho)
+    assert rates[1000.0] == pytest.approx(triaxial["strain_rate_1_s"])
+    if mode == "constant":
+        assert inertial[10000.0] == pytest.approx(inertial[1000.0] / math.sqrt(10))
+    else:
+        assert all(value == pytest.approx(inertial[1000.0]) for value in inertial.values())
+
+
 def test_shear_box_script_matches_golden(quick):
     check_golden("shear_box_quick.py", shear_box_script(quick, 10000.0))
 

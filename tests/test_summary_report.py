@@ -172,6 +172,18 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     triaxial, box = rate.split("; both shear boxes")
     assert "inertial number 0.00087 (limit 0.001" in triaxial and "above" not in triaxial
     assert "inertial number 0.0086 (limit 0.01" in box and "above the 0.001" in box
+    # its higher pressures load at the same rate, so at lower inertial numbers
+    assert "same inertial number" not in triaxial
+
+
+def test_the_loading_rate_says_when_higher_pressures_load_faster():
+    from analysis.report import quasi_static_words
+
+    paper = load_config(ROOT / "config" / "paper.yaml")
+    words = quasi_static_words(quasi_static(paper["particles"], paper["triaxial"], paper["shear_box"]))
+    triaxial, box = words.split("; both shear boxes")
+    assert "0.009 1/s, each higher stress at the same inertial number" in triaxial
+    assert "same inertial number" not in box
 
 
 def test_measured_drafts_are_merged_on_the_conditions_both_have(tmp_path):
