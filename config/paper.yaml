@@ -57,7 +57,7 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   confining_pressures_pa: [1000, 4000, 10000]
   # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3); 4 and 10 kPa
   # load at 2 and 3.16 times the rate, the same inertial number, in 0.53 and 0.34 of the
-  # steps: on the same specimens their peaks moved by -0.14 +- 1.42 % and +0.20 +- 2.49 %
+  # steps: on the same specimens their peaks moved by -0.14 +- 1.42 % and -0.28 +- 2.35 %
   # (six seeds each, 95 %; measured, docs/physics.md)
   strain_rate_1_s: 0.009
   rate_with_pressure: equal_inertial_number
