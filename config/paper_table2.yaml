@@ -87,7 +87,9 @@ calibration:
   # the loop's next point c = 942 Pa, phi = 32.15 deg. With six specimens per stress the loop
   # went from there (0.2878, x 4.253: c = 752 +- 213 Pa, phi = 33.60 +- 0.83 deg) to here in
   # one round: c = 713 +- 278 Pa, phi = 31.67 +- 1.15 deg (measured). From here round 1
-  # repeats those numbers to the last digit (18 runs, 12 min 26 s on 2 cores, measured).
+  # repeated those numbers to the last digit (18 runs, 12 min 26 s on 2 cores, measured); with
+  # 4 and 10 kPa loaded at equal inertial number it reads c = 693 +- 297 Pa, phi = 31.91 +-
+  # 1.22 deg (18 runs, 8 min 41 s on 2 cores, measured).
   start:
     friction: 0.26596744384036963
     strength_scale: 4.113592376653294
