@@ -19,13 +19,19 @@ from dempipe.atomic import read_json, read_print_table, read_table, write_csv, w
 from dempipe.plan import CALIBRATION_TEMPLATES
 from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks,
                                 soil_model_context, timestep)
-from dempipe.specimen_size import shear_box_geometry
+from dempipe.specimen_size import loading_rate, shear_box_geometry
 from dempipe.stage import prepare_and_run, render_input
 from meshes.surface import grid_quad, write_stl
 
 SHEAR_COLUMNS = ("shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_displacement_m")
 YADE_COLUMNS = SHEAR_COLUMNS + ("intact_bonds",)
 LIGGGHTS_COLUMNS = SHEAR_COLUMNS + ("contacts",)
+
+
+def shear_velocity(shear_box: dict, normal_stress_pa: float) -> float:
+    """The upper frame's speed at one normal stress, m/s (``speed_with_stress``)."""
+    return loading_rate(shear_box["shear_velocity_m_s"], shear_box["speed_with_stress"],
+                        normal_stress_pa, shear_box["normal_stresses_pa"])
 
 
 def shear_box_context(seed: int, particles: dict, material: dict, shear_box: dict,
@@ -36,7 +42,7 @@ def shear_box_context(seed: int, particles: dict, material: dict, shear_box: dic
         **specimen(seed, particles, shear_box["specimen_particles"]),
         **shear_box_geometry(particles, shear_box["specimen_particles"]),
         "normal_stress": normal_stress_pa,
-        "shear_velocity": shear_box["shear_velocity_m_s"],
+        "shear_velocity": shear_velocity(shear_box, normal_stress_pa),
         "max_displacement_fraction": shear_box["max_shear_displacement"],
         "consolidation_friction": triaxial["consolidation_friction"],
         "timestep_safety": triaxial["timestep_safety"],
@@ -84,7 +90,8 @@ def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, mo
     box = shear_box_geometry(particles, shear_box["specimen_particles"])
     side, r_max = box["side"], particles["radius_max_m"]
     travel = shear_box["max_shear_displacement"] * side
-    shear_steps = max(1, round(travel / shear_box["shear_velocity_m_s"] / dt))
+    speed = shear_velocity(shear_box, normal_stress_pa)
+    shear_steps = max(1, round(travel / speed / dt))
     radii = contact.radius_classes(particles["radius_min_m"], r_max, particles["size_classes"])
     lid_z = box["cloud_height"] + 1.01 * r_max
     return {
@@ -125,7 +132,7 @@ def liggghts_shear_box_context(seed: int, particles: dict, contact_cfg: dict, mo
         "cloud_hi_z": box["cloud_height"],
         "deposition_steps": round(2 * math.sqrt(2 * box["cloud_height"] / 9.81) / dt),
         **settle_checks(fill, dt),
-        "shear_velocity": shear_box["shear_velocity_m_s"],
+        "shear_velocity": speed,
         "shear_steps": shear_steps,
         # the unconfined column (liggghts/column.in.j2) stands this long under gravity
         "stand_steps": round(COLUMN_STAND_TIME_S / dt),

@@ -2,27 +2,16 @@
 
 from __future__ import annotations
 
-import math
-
 import pandas as pd
 
 from calibration.materials import specimen, yade_material
 from dempipe.atomic import read_json, read_table, write_csv, write_json
 from dempipe.plan import CALIBRATION_TEMPLATES
+from dempipe.specimen_size import loading_rate
 from dempipe.stage import prepare_and_run, render_input
 
 CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
                  "porosity", "intact_bonds", "unbalanced_force")
-
-
-def strain_rate(triaxial: dict, confining_pressure_pa: float) -> float:
-    """The axial strain rate at one confining pressure, 1/s. The inertial number,
-    rate d sqrt(rho / sigma3), falls as the pressure rises; ``equal_inertial_number`` raises
-    the rate with sqrt(sigma3) to hold it at the lowest pressure's value."""
-    rate = triaxial["strain_rate_1_s"]
-    if triaxial["rate_with_pressure"] == "constant":
-        return rate
-    return rate * math.sqrt(confining_pressure_pa / min(triaxial["confining_pressures_pa"]))
 
 
 def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
@@ -33,7 +22,8 @@ def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
         **specimen(seed, particles, triaxial["specimen_particles"]),
         "boundary": triaxial["boundary"],
         "sigma3": confining_pressure_pa,
-        "strain_rate": strain_rate(triaxial, confining_pressure_pa),
+        "strain_rate": loading_rate(triaxial["strain_rate_1_s"], triaxial["rate_with_pressure"],
+                                    confining_pressure_pa, triaxial["confining_pressures_pa"]),
         "max_strain": triaxial["max_axial_strain"],
         "timestep_safety": triaxial["timestep_safety"],
         "consolidation_friction": triaxial["consolidation_friction"],

@@ -66,9 +66,9 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
 shear_box:                        # as config/paper.yaml
   specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
-  shear_velocity_m_s: 0.01
+  shear_velocity_m_s: 0.00426     # as config/paper.yaml: I = 1.0e-3 at every stress
+  speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
-  max_inertial_number: 2.5e-3   # as config/paper.yaml
 
 calibration:
   target:
@@ -85,10 +85,10 @@ calibration:
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # As config/paper.yaml: where the LIGGGHTS loop converged on the 1600-sphere box.
-  friction: 0.0737956645857485
+  friction: 0.056670664585748536
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.019156072517368696
+  plasticity_depth: 0.021293785021801615
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.

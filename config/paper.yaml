@@ -78,14 +78,15 @@ shear_box:
   # is the smallest box that keeps ASTM D3080's proportions.
   specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
-  shear_velocity_m_s: 0.01
+  # Quasi-static at every stress: 0.00426 m/s over the 0.47 m specimen is I = 1.0e-3 at
+  # 1 kPa, and 4 and 10 kPa shear at 0.0085 and 0.0135 m/s, the same inertial number. At
+  # 0.01 m/s for all three (I = 2.3e-3 at 1 kPa) the 1 kPa strengths read 3.5 +- 2.5 % higher
+  # (18 boxes paired on their seeds, p = 0.015; measured, docs/physics.md), and the soil
+  # calibrated there read c = 6352 Pa, -10.1 %, at this rate.
+  shear_velocity_m_s: 0.00426
+  speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
-  # Not held to the triaxial's 1e-3: at 0.01 m/s over the 0.47 m specimen (a nominal 0.021
-  # 1/s) I = 2.3e-3 at 1 kPa and 7.4e-4 at 10 kPa. Half the speed moved twelve paired 1 kPa
-  # strengths by -5.0 +- 4.8 % (p = 0.042; measured, docs/physics.md): at half this rate the
-  # calibrated c would read 6.2 kPa, -12 %, outside its tolerance. Meeting 1e-3 would cost
-  # the LIGGGHTS round 2.35 times.
-  max_inertial_number: 2.5e-3
+  max_inertial_number: 1.0e-3
 
 calibration:
   target:
@@ -113,16 +114,18 @@ calibration:
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. On the 1600-sphere box it
-  # converged here in one round (c = 6486 +- 452 Pa, phi = 32.62 +- 2.63 deg, 18 specimens,
-  # each read from its curve's 10 % moving mean; 7049 Pa, 32.73 deg from the largest records;
-  # measured). The point came from a three-specimen try on that box with the proportional lid
-  # (friction 0.001 -> 0.062 -> 0.074, depth x 1.16 -> x 1.065); on the 400-sphere box the
-  # loop had sent the friction to its lower bound (0.001, depth 0.018).
-  friction: 0.0737956645857485
+  # until the LIGGGHTS shear box gives the target's c and phi. At friction 0.0738, depth
+  # 0.01916 the box converged at 0.01 m/s (c = 6486 +- 452 Pa, phi = 32.62 +- 2.63 deg, 18
+  # specimens, each read from its curve's 10 % moving mean), and the same 18 boxes sheared
+  # at the quasi-static speeds above read c = 6352 +- 422 Pa, phi = 33.37 +- 2.40 deg
+  # (measured): this point is the loop's step from there. That point came from a
+  # three-specimen try on this box with the proportional lid (friction 0.001 -> 0.062 ->
+  # 0.074, depth x 1.16 -> x 1.065); on the 400-sphere box the loop had sent the friction to
+  # its lower bound (0.001, depth 0.018).
+  friction: 0.056670664585748536
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.019156072517368696
+  plasticity_depth: 0.021293785021801615
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.

@@ -213,7 +213,16 @@ properties:
         minItems: 1
         maxItems: 20
         items: {type: number, minimum: 10, maximum: 1.0e+8}
-      shear_velocity_m_s: {type: number, minimum: 1.0e-6, maximum: 1, description: Speed of the upper frame.}
+      shear_velocity_m_s: {type: number, minimum: 1.0e-6, maximum: 1, description: Speed of the upper frame (at the lowest normal stress under speed_with_stress equal_inertial_number).}
+      speed_with_stress:
+        description: >-
+          constant: every normal stress shears at shear_velocity_m_s. equal_inertial_number:
+          the lowest stress shears at shear_velocity_m_s and each higher one at
+          shear_velocity_m_s x sqrt(sigma_n / lowest sigma_n), so every box shears at the
+          inertial number of the lowest (the one max_inertial_number checks). Both engines'
+          boxes.
+        enum: [constant, equal_inertial_number]
+        default: constant
       max_inertial_number:
         description: >-
           Largest inertial number rate*d*sqrt(rho/sigma_n) accepted at the lowest normal

@@ -219,7 +219,7 @@ def quasi_static(particles: dict, triaxial: dict, shear_box: dict, factor: float
     tests = {"triaxial": (triaxial, triaxial["strain_rate_1_s"],
                           triaxial["confining_pressures_pa"], triaxial["rate_with_pressure"]),
              "shear_box": (shear_box, shear_box_rate(particles, box),
-                           shear_box["normal_stresses_pa"], "constant")}
+                           shear_box["normal_stresses_pa"], shear_box["speed_with_stress"])}
     return {name: {"rate_1_s": rate, "at_stress_pa": min(stresses),
                    "inertial_number": inertial_number(rate, diameter, particles["density_kg_m3"],
                                                       min(stresses)),

@@ -1,6 +1,6 @@
 """How large the virtual test specimens are: the solid volume of a count of the config's
-spheres, and the shear box both engines fill with them. Shared by the box decks, the size
-study and the config's check of the box's shear rate."""
+spheres, the shear box both engines fill with them, and how fast a test loads them at each
+stress. Shared by the test decks, the size study and the config's check of their rates."""
 
 from __future__ import annotations
 
@@ -36,3 +36,12 @@ def shear_box_rate(particles: dict, shear_box: dict) -> float:
     The band the specimen shears in is thinner, so its own rate is higher."""
     side = shear_box_geometry(particles, shear_box["specimen_particles"])["side"]
     return shear_box["shear_velocity_m_s"] / (HEIGHT_SIDES * side)
+
+
+def loading_rate(rate: float, mode: str, stress: float, stresses: list[float]) -> float:
+    """A virtual test's loading rate (or speed) at one of its stresses. The inertial number,
+    rate d sqrt(rho / stress), falls as the stress rises: ``constant`` lets it fall;
+    ``equal_inertial_number`` raises the rate with sqrt(stress) to hold the lowest stress's."""
+    if mode == "constant":
+        return rate
+    return rate * math.sqrt(stress / min(stresses))

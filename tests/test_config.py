@@ -182,8 +182,8 @@ def test_cross_checks(raw, change, message):
 
 
 def test_the_shear_box_is_held_to_its_inertial_number_in_its_smallest_box(raw):
-    # the paper's box: 0.01 m/s over a 0.468 m specimen of 1600 spheres, I = 2.35e-3 at 1 kPa
-    raw["shear_box"]["max_inertial_number"] = 2.0e-3
+    # the paper's box at 0.01 m/s over a 0.468 m specimen of 1600 spheres: I = 2.35e-3 at 1 kPa
+    raw["shear_box"].update(shear_velocity_m_s=0.01, max_inertial_number=2.0e-3)
     with pytest.raises(ConfigError) as err:
         validate_config(raw)
     assert ("shear_box.shear_velocity_m_s: value 0.01 gives inertial number 0.00235 at the "

@@ -99,6 +99,30 @@ def test_the_rendered_strain_rates_hold_the_inertial_number_their_mode_asks(quic
         assert all(value == pytest.approx(inertial[1000.0]) for value in inertial.values())
 
 
+@pytest.mark.parametrize("mode", ["constant", "equal_inertial_number"])
+def test_both_boxes_shear_at_the_speeds_their_mode_asks_over_the_same_travel(quick, mode):
+    """Read back from both engines' box inputs: the frame's speed at each stress holds the
+    lowest stress's inertial number under equal_inertial_number, and the LIGGGHTS box runs
+    as many fewer steps as it goes faster, so every stress shears to the same displacement."""
+    stresses = [1000.0, 4000.0, 10000.0]
+    config = {**quick, "shear_box": {**quick["shear_box"], "speed_with_stress": mode,
+                                     "normal_stresses_pa": stresses}}
+    speeds, travels = {}, set()
+    for stress in stresses:
+        deck = liggghts_shear_box_deck(config, stress)
+        speed = float(re.search(r"move/mesh mesh upper linear (\S+) 0\.0 0\.0", deck)[1])
+        assert f"VELOCITY = {speed!r}" in shear_box_script(config, stress)
+        steps = int(re.search(r"DEMPIPE shear_steps (\d+)", deck)[1])
+        dt = float(re.search(r"^timestep\s+(\S+)", deck, re.M)[1])
+        travels.add(round(speed * steps * dt, 4))
+        speeds[stress] = speed
+    assert speeds[1000.0] == config["shear_box"]["shear_velocity_m_s"]
+    inertial = {stress: speed / math.sqrt(stress) for stress, speed in speeds.items()}
+    expected = [1.0, 0.5, 1 / math.sqrt(10)] if mode == "constant" else [1.0, 1.0, 1.0]
+    assert [inertial[s] / inertial[1000.0] for s in stresses] == pytest.approx(expected)
+    assert len(travels) == 1
+
+
 def test_shear_box_script_matches_golden(quick):
     check_golden("shear_box_quick.py", shear_box_script(quick, 10000.0))
 

@@ -179,11 +179,16 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
 def test_the_loading_rate_says_when_higher_pressures_load_faster():
     from analysis.report import quasi_static_words
 
-    paper = load_config(ROOT / "config" / "paper.yaml")
-    words = quasi_static_words(quasi_static(paper["particles"], paper["triaxial"], paper["shear_box"]))
-    triaxial, box = words.split("; both shear boxes")
+    def words(name):
+        config = load_config(ROOT / "config" / f"{name}.yaml")
+        return quasi_static_words(quasi_static(config["particles"], config["triaxial"],
+                                               config["shear_box"])).split("; both shear boxes")
+
+    triaxial, box = words("paper")
     assert "0.009 1/s, each higher stress at the same inertial number" in triaxial
-    assert "same inertial number" not in box
+    assert "0.00911 1/s (the frame's" in box and "same inertial number (its rate raised" in box
+    assert "above the 0.001" not in box
+    assert all("same inertial number" not in part for part in words("quick"))
 
 
 def test_measured_drafts_are_merged_on_the_conditions_both_have(tmp_path):
