@@ -84,7 +84,8 @@ calibration:
   specimens_per_stress: 6
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
-  # As config/paper.yaml: where the LIGGGHTS loop converged on the 1600-sphere box.
+  # As config/paper.yaml: where the LIGGGHTS loop converged on the 1600-sphere box, sheared
+  # at inertial number 1e-3 at every stress.
   friction: 0.056670664585748536
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.

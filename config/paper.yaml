@@ -79,10 +79,10 @@ shear_box:
   specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
   # Quasi-static at every stress: 0.00426 m/s over the 0.47 m specimen is I = 1.0e-3 at
-  # 1 kPa, and 4 and 10 kPa shear at 0.0085 and 0.0135 m/s, the same inertial number. At
-  # 0.01 m/s for all three (I = 2.3e-3 at 1 kPa) the 1 kPa strengths read 3.5 +- 2.5 % higher
-  # (18 boxes paired on their seeds, p = 0.015; measured, docs/physics.md), and the soil
-  # calibrated there read c = 6352 Pa, -10.1 %, at this rate.
+  # 1 kPa, and 4 and 10 kPa shear at 0.0085 and 0.0135 m/s, the same inertial number. The
+  # soil calibrated at 0.01 m/s for all three (I = 2.3e-3 at 1 kPa) read c = 6352 Pa, -10.1 %,
+  # at these speeds: its six 1 kPa boxes 3.5 +- 2.5 % weaker, paired on their seeds (p =
+  # 0.015; measured, docs/physics.md).
   shear_velocity_m_s: 0.00426
   speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
@@ -118,7 +118,9 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # 0.01916 the box converged at 0.01 m/s (c = 6486 +- 452 Pa, phi = 32.62 +- 2.63 deg, 18
   # specimens, each read from its curve's 10 % moving mean), and the same 18 boxes sheared
   # at the quasi-static speeds above read c = 6352 +- 422 Pa, phi = 33.37 +- 2.40 deg
-  # (measured): this point is the loop's step from there. That point came from a
+  # (measured): this point is the loop's step from there, and at those speeds it converged
+  # here in round 0, c = 6793 +- 494 Pa, phi = 32.35 +- 2.89 deg (18 specimens, 3115 s of
+  # engine time; measured at 8278c08). The point before came from a
   # three-specimen try on this box with the proportional lid (friction 0.001 -> 0.062 ->
   # 0.074, depth x 1.16 -> x 1.065); on the 400-sphere box the loop had sent the friction to
   # its lower bound (0.001, depth 0.018).

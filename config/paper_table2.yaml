@@ -72,7 +72,9 @@ shear_box:
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
-  max_inertial_number: 2.5e-3   # as config/paper.yaml: I = 2.3e-3 at 1 kPa
+  # I = 2.3e-3 at 1 kPa, 7.4e-4 at 10 kPa: where this LIGGGHTS calibration was measured.
+  # config/paper.yaml now shears at I = 1.0e-3 at every stress; this one was not rerun so.
+  max_inertial_number: 2.5e-3
 
 calibration:
   target:

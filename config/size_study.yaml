@@ -72,7 +72,9 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
 shear_box:
   # config/paper.yaml's box (10 largest diameters wide), so the study runs 800, 1600 and 3200:
   # c = 6463, 6302, 6517 Pa and phi = 35.5, 33.9, 30.3 deg (+- 3.5-6.6) on the soil below,
-  # measured (the LIGGGHTS test alone: 27 runs, 43.6 min on 2 cores)
+  # measured (the LIGGGHTS test alone: 27 runs, 43.6 min on 2 cores), all three sizes at
+  # 0.01 m/s at every stress: config/paper.yaml now shears slower and at equal inertial number,
+  # and this study was not rerun at its speeds
   specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.01
