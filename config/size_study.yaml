@@ -1,10 +1,8 @@
-# Representative specimens: the paper's virtual tests and LIGGGHTS soil (config/paper.yaml), each
-# test also at half and twice its particles (size_study), and one pass, the validation
-# condition. The YADE tests start from the paper config's earlier start (friction 0.40, bonds
-# x 19), the soil docs/physics.md's YADE size study measured.
+# Representative specimens: the paper's virtual tests and soils (config/paper.yaml) as it
+# calibrated them, each test also at half and twice its particles (size_study), and one pass,
+# the validation condition. Both engines start where config/paper.yaml converged in round 0,
+# so the study measures the calibrated soils, at the paper config's rates.
 # Results land in results/size_study/; `make size-study` runs the size study alone.
-# Measured at f253f6a (docs/physics.md, "The whole size study"): 71.9 min on 2 cores for the
-# YADE parts, the LIGGGHTS boxes reused from an earlier 43.6-min run.
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
 
@@ -70,16 +68,16 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   consolidation_friction: 0.1
 
 shear_box:
-  # config/paper.yaml's box (10 largest diameters wide), so the study runs 800, 1600 and 3200:
-  # c = 6463, 6302, 6517 Pa and phi = 35.5, 33.9, 30.3 deg (+- 3.5-6.6) on the soil below,
-  # measured (the LIGGGHTS test alone: 27 runs, 43.6 min on 2 cores), all three sizes at
-  # 0.01 m/s at every stress: config/paper.yaml now shears slower and at equal inertial number,
-  # and this study was not rerun at its speeds
+  # config/paper.yaml's box (10 largest diameters wide) and speeds, so the study runs 800,
+  # 1600 and 3200 spheres, every stress at the same frame speed in each size
   specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
-  shear_velocity_m_s: 0.01
+  shear_velocity_m_s: 0.00426
+  speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
-  max_inertial_number: 3.0e-3   # as config/paper.yaml; the half box of 800 spheres: I = 3.0e-3
+  # config/paper.yaml's limit is 1e-3; the half box, 0.79 times as high, shears at
+  # I = 1.26e-3 at 1 kPa at the same speed, and the study keeps the speed
+  max_inertial_number: 1.3e-3
 
 calibration:
   target:
@@ -89,19 +87,19 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
-  start:                          # where config/paper.yaml's three-specimen loop started
-    friction: 0.40
-    strength_scale: 19.0
+  start:                          # where config/paper.yaml converged (round 0)
+    friction: 0.42175997921451824
+    strength_scale: 21.638920511255552
 
 size_study:
   particle_factors: [0.5, 1, 2]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
-  # The soil config/paper.yaml calibrated on its 1600-sphere box (2ab2073).
-  friction: 0.0737956645857485
+  # The soil config/paper.yaml calibrated on its 1600-sphere box (8278c08, round 0).
+  friction: 0.056670664585748536
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.019156072517368696
+  plasticity_depth: 0.021293785021801615
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.
