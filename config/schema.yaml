@@ -377,12 +377,11 @@ properties:
 
   size_study:
     description: >-
-      Representative specimens (calibration/size_study.py): every virtual test (YADE
-      triaxial, YADE shear box, LIGGGHTS shear box) on the calibrations' starting soil at
-      these multiples of its specimen_particles, calibration.specimens_per_stress specimens
-      per stress, c and phi against particle count in the report. 1 and 2 must be among them:
-      the verdict is what doubling the config's specimen does. Without this section no size
-      study runs.
+      Representative specimens (calibration/size_study.py): each of the virtual tests in
+      tests on the calibrations' starting soil at these multiples of its specimen_particles,
+      calibration.specimens_per_stress specimens per stress, c and phi against particle count
+      in the report. 1 and 2 must be among them: the verdict is what doubling the config's
+      specimen does. Without this section no size study runs.
     type: object
     additionalProperties: false
     required: [particle_factors]
@@ -393,6 +392,16 @@ properties:
         minItems: 2
         maxItems: 6
         items: {type: number, minimum: 0.1, maximum: 8}
+      tests:
+        description: >-
+          The virtual tests the study runs: yade_triaxial and liggghts_shear_box (each
+          engine's calibration test) and yade_shear_box (the YADE check). All three unless
+          given.
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [yade_triaxial, yade_shear_box, liggghts_shear_box]}
+        default: [yade_triaxial, yade_shear_box, liggghts_shear_box]
 
   measurements:
     description: >-

@@ -90,9 +90,15 @@ calibration:
   start:                          # where config/paper.yaml converged (round 0)
     friction: 0.42175997921451824
     strength_scale: 21.638920511255552
+  # as config/paper.yaml, so both engines' keys are its own and the study's 1x specimens are
+  # its calibration's
+  specimens_per_stress: 6
 
 size_study:
   particle_factors: [0.5, 1, 2]
+  # each engine's calibration test; the YADE box (a check of the YADE soil) was measured at
+  # three specimens a stress (2293713): add yade_shear_box to run it again
+  tests: [yade_triaxial, liggghts_shear_box]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The soil config/paper.yaml calibrated on its 1600-sphere box (8278c08, round 0).

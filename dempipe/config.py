@@ -200,11 +200,14 @@ def _cross_checks(config: dict) -> list[str]:
                         f"({REPOSITORY}); allowed: an existing STL, STEP or other mesh file")
     problems += _tool_checks(config["tool"], config["study"], b)
     problems += _sweep_checks(config)
-    factors = config.get("size_study", {}).get("particle_factors")
+    study = config.get("size_study", {})
+    factors = study.get("particle_factors")
     if factors is not None and not ({1, 2} <= set(factors) and factors == sorted(set(factors))):
         problems.append(f"size_study.particle_factors: value {factors} is not allowed; allowed: "
                         "strictly increasing factors that include 1 and 2")
-    problems += _quasi_static_checks(p, t, config["shear_box"], min([1, *(factors or [])]))
+    # a box smaller than the config's is run only by a size study of a shear-box test
+    box_factors = factors if {"yade_shear_box", "liggghts_shear_box"} & set(study.get("tests", ())) else None
+    problems += _quasi_static_checks(p, t, config["shear_box"], min([1, *(box_factors or [])]))
     return problems
 
 

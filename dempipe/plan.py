@@ -65,9 +65,13 @@ def prefixed(inputs, prefix: str) -> dict[str, str]:
 
 
 def particle_counts(config: dict, test: str) -> list[int]:
-    """The specimen sizes a test is run at in the size study (none without its section)."""
+    """The specimen sizes a test is run at in the size study (none without its section, or
+    for a test it leaves out)."""
+    study = config.get("size_study", {})
+    if test not in study.get("tests", ()):
+        return []
     own = config[TESTS[test][1]]["specimen_particles"]
-    return [round(f * own) for f in config.get("size_study", {}).get("particle_factors", [])]
+    return [round(f * own) for f in study["particle_factors"]]
 
 
 def specimens(config: dict, test: str, particles: int | None = None) -> dict[str, dict]:

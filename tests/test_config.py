@@ -196,6 +196,9 @@ def test_the_shear_box_is_held_to_its_inertial_number_in_its_smallest_box(raw):
     with pytest.raises(ConfigError, match=r"inertial number 0\.002\d+ at the lowest normal "
                                           r"stress in the size study's box of 800 spheres"):
         validate_config(raw)
+    # unless the study leaves both boxes out: then no box is smaller than the config's
+    raw["size_study"]["tests"] = ["yade_triaxial"]
+    validate_config(raw)
 
 
 def test_all_problems_reported_at_once(raw):

@@ -158,6 +158,17 @@ def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
     assert "size_study" in plan.figures and set(plan.size_study_outputs) <= set(plan.report_inputs())
 
 
+def test_a_size_study_runs_only_the_tests_it_names(quick_raw):
+    quick_raw["size_study"] = {"particle_factors": [0.5, 1, 2], "tests": ["liggghts_shear_box"]}
+    quick_raw["shear_box"]["max_inertial_number"] = 0.02  # its half box: 1.1e-2
+    plan = plan_of(quick_raw)
+    assert [fit.split("/")[-3] for fit in plan.size_fits] == ["liggghts_shear_box"] * 3
+    # no YADE box on the starting soil, and no triaxial beyond the calibration's own
+    assert not [name for name in plan.box_runs if name.startswith("start/")]
+    assert set(plan.specimen_info["yade"]) == set(plan.specimens["yade"])
+    assert len(plan.specimen_info["liggghts"]) == 3 * len(plan.specimens["liggghts"])
+
+
 def test_summary_inputs_name_every_run_and_figure_once(quick):
     plan = Plan.from_config(quick, out="results/quick")
     fits = {"yade": ["results/quick/calibration/yade/iter0/fit.json",

@@ -24,16 +24,18 @@ def config():
 
 def test_the_configs_own_size_shares_its_runs_with_the_calibration(config):
     own = specimens(config, "yade_triaxial")
-    assert "sigma3_pa~1000/seed~1" in own and len(own) == 3 * 3
+    assert "sigma3_pa~1000/seed~6" in own and len(own) == 3 * 6
     assert specimens(config, "yade_triaxial", 600) == own
     doubled = specimens(config, "liggghts_shear_box", 800)
-    assert "particles~800/sigma_n_pa~10000/seed~3" in doubled
+    assert "particles~800/sigma_n_pa~10000/seed~6" in doubled
     assert {v["particles"] for v in doubled.values()} == {800}
 
 
 def test_counts_are_multiples_of_each_tests_specimen(config):
     assert particle_counts(config, "yade_triaxial") == [300, 600, 1200]
-    assert particle_counts(config, "yade_shear_box") == [800, 1600, 3200]
+    assert particle_counts(config, "liggghts_shear_box") == [800, 1600, 3200]
+    # the config leaves the YADE box out of its study
+    assert particle_counts(config, "yade_shear_box") == []
     assert particle_counts({**config, "size_study": {"particle_factors": []}}, "yade_triaxial") == []
 
 
