@@ -12,7 +12,7 @@ setup:
 reproduce: setup
 	$(VENV)/bin/snakemake --cores $(CORES) --configfile $(CONFIG)
 
-# the size study alone (config/size_study.yaml: every virtual test at 0.5, 1 and 2 x its particles)
+# the size study alone (config/size_study.yaml: each calibration test at 0.5, 1 and 2 x its particles)
 size-study: setup
 	$(VENV)/bin/snakemake size_study figure_size_study --cores $(CORES) --configfile config/size_study.yaml
 
