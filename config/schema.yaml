@@ -311,10 +311,11 @@ properties:
         description: >-
           Virtual test specimens (packing seeds seed, seed + 1, ...) at each confining or
           normal stress, in both engines' calibrations. c and phi come from one Coulomb fit
-          through every specimen's peak, so their 95 % intervals hold the specimen scatter.
+          through every specimen's peak, so their 95 % intervals hold the specimen scatter;
+          narrowing them to the tolerance takes dozens (calibration.loop.specimens_for_tolerance).
         type: integer
         minimum: 1
-        maximum: 10
+        maximum: 100
         default: 3
       friction_min: {type: number, minimum: 0, maximum: 2, default: 0.05}
       friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
