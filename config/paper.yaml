@@ -72,11 +72,9 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
 
 shear_box:
   # 10 largest diameters wide, ASTM D3080's proportions, the smallest box that keeps them.
-  # Three specimens per stress do not resolve what its size does (measured; docs/physics.md):
-  # on the soil calibrated at 0.01 m/s phi read 35.5 +- 6.6, 33.9 +- 4.4 and 30.3 +- 3.5 deg
-  # at 800, 1600 and 3200 spheres (c 6463, 6302, 6517 Pa; config/size_study.yaml); on this
-  # config's soil, at its speeds, doubling to 3200 moved c by -797 +- 831 Pa and phi by +1.47
-  # +- 4.97 deg (seeds 1-3).
+  # Doubling it to 3200 spheres moved this config's soil by c -322 +- 614 Pa and phi +0.31
+  # +- 3.59 deg (six specimens per stress; config/size_study.yaml, measured): inside the
+  # tolerance in estimate, and in interval for c only (docs/physics.md).
   specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
   # Quasi-static at every stress: 0.00426 m/s over the 0.47 m specimen is I = 1.0e-3 at

@@ -2,6 +2,9 @@
 # calibrated them, each test also at half and twice its particles (size_study), and one pass,
 # the validation condition. Both engines start where config/paper.yaml converged in round 0,
 # so the study measures the calibrated soils, at the paper config's rates.
+# Measured at d5e0b73 (docs/physics.md, "The calibrated soils at their rates"): doubling the
+# paper's specimens moved c by -322 +- 614 Pa and phi by +0.31 +- 3.59 deg (LIGGGHTS box) and
+# by -108 +- 888 Pa and -0.35 +- 2.49 deg (YADE triaxial); 108 runs, 17298 s of engine time.
 # Results land in results/size_study/; `make size-study` runs the size study alone.
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
