@@ -74,7 +74,8 @@ shear_box:
   # 10 largest diameters wide, ASTM D3080's proportions, the smallest box that keeps them.
   # Doubling it to 3200 spheres moved this config's soil by c -322 +- 614 Pa and phi +0.31
   # +- 3.59 deg (six specimens per stress; config/size_study.yaml, measured): inside the
-  # tolerance in estimate, and in interval for c only (docs/physics.md).
+  # tolerance in estimate; c's half-width is under the tolerance, phi's is not
+  # (docs/physics.md).
   specimen_particles: 1600
   normal_stresses_pa: [1000, 4000, 10000]
   # Quasi-static at every stress: 0.00426 m/s over the 0.47 m specimen is I = 1.0e-3 at
