@@ -21,6 +21,7 @@ import yaml
 from dempipe.geometry import GeometryError, SweepGeometry
 from dempipe.specimen_size import shear_box_rate
 from dempipe.sweep import TOOL_PREFIX, label, with_values
+from dempipe.virtual_tests import TESTS
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 SCHEMA_PATH = REPOSITORY / "config" / "schema.yaml"
@@ -206,7 +207,8 @@ def _cross_checks(config: dict) -> list[str]:
         problems.append(f"size_study.particle_factors: value {factors} is not allowed; allowed: "
                         "strictly increasing factors that include 1 and 2")
     # a box smaller than the config's is run only by a size study of a shear-box test
-    box_factors = factors if {"yade_shear_box", "liggghts_shear_box"} & set(study.get("tests", ())) else None
+    studies_a_box = any(TESTS[test][1] == "shear_box" for test in study.get("tests", ()))
+    box_factors = factors if studies_a_box else None
     problems += _quasi_static_checks(p, t, config["shear_box"], min([1, *(box_factors or [])]))
     return problems
 

@@ -21,14 +21,9 @@ from dempipe.naming import run_name
 from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
+from dempipe.virtual_tests import TESTS
 
 ENGINES = ("yade", "liggghts")
-# virtual test -> (engine, config section, its stresses' key, the stress's run-name key)
-TESTS = {
-    "yade_triaxial": ("yade", "triaxial", "confining_pressures_pa", "sigma3_pa"),
-    "yade_shear_box": ("yade", "shear_box", "normal_stresses_pa", "sigma_n_pa"),
-    "liggghts_shear_box": ("liggghts", "shear_box", "normal_stresses_pa", "sigma_n_pa"),
-}
 # each engine's calibration test, and the file a finished specimen of it leaves
 CALIBRATION_TESTS = {"yade": "yade_triaxial", "liggghts": "liggghts_shear_box"}
 SPECIMEN_RESULT = {"yade_triaxial": "summary.json", "liggghts_shear_box": "shear.txt",

@@ -36,7 +36,8 @@ def test_counts_are_multiples_of_each_tests_specimen(config):
     assert particle_counts(config, "liggghts_shear_box") == [800, 1600, 3200]
     # the config leaves the YADE box out of its study
     assert particle_counts(config, "yade_shear_box") == []
-    assert particle_counts({**config, "size_study": {"particle_factors": []}}, "yade_triaxial") == []
+    no_factors = {"particle_factors": [], "tests": ["yade_triaxial"]}
+    assert particle_counts({**config, "size_study": no_factors}, "yade_triaxial") == []
 
 
 def test_the_triaxial_specimens_side_is_the_cube_at_its_measured_porosity(config):
