@@ -99,8 +99,9 @@ calibration:
 
 size_study:
   particle_factors: [0.5, 1, 2]
-  # each engine's calibration test; the YADE box (a check of the YADE soil) was measured at
-  # three specimens a stress (2293713): add yade_shear_box to run it again
+  # each engine's calibration test. The YADE box (a check of the YADE soil) was size-studied
+  # on an earlier soil at 0.01 m/s (f253f6a); on this soil only its 1600-sphere box was
+  # measured, three specimens a stress (docs/physics.md): add yade_shear_box to study it
   tests: [yade_triaxial, liggghts_shear_box]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
