@@ -115,8 +115,9 @@ def tolerance_words(settings: Settings, target_cohesion: float) -> str:
     tolerance = settings.cohesion_tolerance_pa(target_cohesion)
     rule = (fraction if tolerance > settings.cohesion_floor_pa
             else f"the {settings.cohesion_floor_pa:g} Pa floor, not {fraction}")
-    return (f"c within +- {tolerance:.4g} Pa ({rule}) and phi within "
-            f"+- {settings.friction_angle_tolerance_deg:g} deg")
+    within = (f"c within +- {tolerance:.4g} Pa ({rule}) and phi within "
+              f"+- {settings.friction_angle_tolerance_deg:g} deg")
+    return f"the 95 % intervals of {within} of the target" if settings.interval_required else within
 
 
 def interval_words(inside: bool, needed: int | None, specimens: int) -> str:

@@ -36,6 +36,9 @@ class Settings:
     friction_max: float
     strength_scale_min: float
     strength_scale_max: float
+    # calibration.converged_when: "interval" asks the 95 % intervals to lie inside the
+    # tolerance, not only the estimate
+    interval_required: bool = False
     # The least cohesion tolerance: 10 % of nothing is nothing, and a pooled fit through 18
     # specimens resolves c to about +- 450-750 Pa (the paper soil's two engines, measured), so
     # a target below 5 kPa is matched within this many pascals, not within its fraction.
@@ -50,7 +53,8 @@ class Settings:
         return cls(friction_angle_tolerance_deg=calibration["friction_angle_tolerance_deg"],
                    cohesion_tolerance_fraction=calibration["cohesion_tolerance_fraction"],
                    friction_min=own["friction_min"], friction_max=own["friction_max"],
-                   strength_scale_min=own[f"{scale}_min"], strength_scale_max=own[f"{scale}_max"])
+                   strength_scale_min=own[f"{scale}_min"], strength_scale_max=own[f"{scale}_max"],
+                   interval_required=calibration["converged_when"] == "interval")
 
     def cohesion_scale(self, target_cohesion: float) -> float:
         return max(target_cohesion, self.cohesion_floor_pa / self.cohesion_tolerance_fraction)
@@ -67,10 +71,17 @@ def misfit(result: dict, target: dict, settings: Settings) -> np.ndarray:
                      (result["cohesion_pa"] - target["cohesion_pa"]) / scale])
 
 
-def converged(result: dict, target: dict, settings: Settings) -> bool:
+def estimate_within_tolerance(result: dict, target: dict, settings: Settings) -> bool:
     dphi, dc = misfit(result, target, settings)
     return bool(abs(dphi) <= settings.friction_angle_tolerance_deg
                 and abs(dc) <= settings.cohesion_tolerance_fraction)
+
+
+def converged(result: dict, target: dict, settings: Settings) -> bool:
+    """Whether an iteration meets the config's criterion (calibration.converged_when)."""
+    if settings.interval_required:
+        return interval_within_tolerance(result, target, settings)
+    return estimate_within_tolerance(result, target, settings)
 
 
 def _half_widths(result: dict, target: dict, settings: Settings) -> np.ndarray:

@@ -317,6 +317,16 @@ properties:
         minimum: 1
         maximum: 100
         default: 3
+      converged_when:
+        description: >-
+          When an iteration counts as converged and the loop stops. estimate: its c and phi
+          lie within the tolerance of the target. interval: their 95 % intervals lie inside
+          the tolerance, so the loop steps on from an estimate within it. That can only
+          succeed once the intervals are narrower than the tolerance: with fewer specimens
+          than the history's "about N specimens" the loop runs every round it is allowed.
+        type: string
+        enum: [estimate, interval]
+        default: estimate
       friction_min: {type: number, minimum: 0, maximum: 2, default: 0.05}
       friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
       bond_strength_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4}

@@ -42,6 +42,9 @@ YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_
                   "bond_strength_scale_max")
 # limits that only validate a config: a change to one runs nothing differently
 CHECK_ONLY_KEYS = ("max_inertial_number",)
+# choices left out of the key at their defaults: calibrations made before the choice existed
+# were made that way, and keep their keys
+KEY_NEUTRAL_DEFAULTS = {"converged_when": "estimate"}
 CALIBRATIONS = "results/calibrations"
 FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
                 "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",
@@ -97,7 +100,8 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
             return values
         left_out = CHECK_ONLY_KEYS + (YADE_LOOP_KEYS if (engine, section) == ("liggghts", "calibration")
                                       else ())
-        return {key: value for key, value in values.items() if key not in left_out}
+        return {key: value for key, value in values.items()
+                if key not in left_out and KEY_NEUTRAL_DEFAULTS.get(key, ()) != value}
 
     basis = {section: kept(section, config[section])
              for section in CALIBRATION_SECTIONS[engine] if section in config}

@@ -75,6 +75,40 @@ def test_convergence_and_score():
     assert best([far, near], target, SETTINGS) is near
 
 
+def test_a_loop_that_asks_for_the_interval_steps_on_from_an_estimate_within_tolerance():
+    from dataclasses import replace
+
+    from calibration.iteration import tolerance_words
+
+    strict = replace(SETTINGS, interval_required=True)
+    target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
+    # the paper's YADE soil through 84 specimens (measured): the estimate within tolerance,
+    # the phi interval 31.48-33.15 deg reaching 0.15 deg past 33
+    measured = {"cohesion_pa": 6849.0, "cohesion_ci95_pa": 299.0,
+                "friction_angle_deg": 32.31, "friction_angle_ci95_deg": 0.84}
+    assert converged(measured, target, SETTINGS)
+    assert not converged(measured, target, strict)
+    assert converged({**measured, "friction_angle_deg": 32.1}, target, strict)
+    # two points leave no interval, so no interval-converged iteration
+    assert not converged({**measured, "friction_angle_ci95_deg": math.nan}, target, strict)
+    # of two estimates within tolerance, the closer is chosen, unless only the other's
+    # intervals lie inside it
+    inside = {"cohesion_pa": 6600.0, "cohesion_ci95_pa": 100.0,
+              "friction_angle_deg": 32.5, "friction_angle_ci95_deg": 0.3}
+    assert best([inside, measured], target, SETTINGS) is measured
+    assert best([inside, measured], target, strict) is inside
+    assert tolerance_words(strict, 7065.0).startswith("the 95 % intervals of c within +- 706.5 Pa")
+    # both engines' loops read it from the config
+    from dempipe.config import load_config, validate_config
+    from tests.conftest import ROOT
+
+    config = load_config(ROOT / "config" / "quick.yaml")
+    assert not Settings.from_config(config, "yade").interval_required
+    config["calibration"]["converged_when"] = "interval"
+    assert all(Settings.from_config(validate_config(config), engine).interval_required
+               for engine in ("yade", "liggghts"))
+
+
 def test_best_prefers_converged_then_the_closest_on_both_axes():
     target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
     converged_entry = {"friction_angle_deg": 32.9, "cohesion_pa": 7065 * 1.09}

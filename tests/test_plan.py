@@ -229,6 +229,15 @@ def test_configs_on_one_soil_share_their_calibrations(quick_raw):
     wider = copy.deepcopy(quick_raw)
     wider["calibration"]["specimens_per_stress"] = 4
     assert plan_of(wider).calibration_key("liggghts") != base.calibration_key("liggghts")
+    # asking the loop for intervals inside the tolerance is another calibration; the
+    # default, judging the estimate, keeps the keys calibrations were made under before
+    strict = copy.deepcopy(quick_raw)
+    strict["calibration"]["converged_when"] = "interval"
+    assert all(plan_of(strict).calibration_key(e) != base.calibration_key(e) for e in ("yade", "liggghts"))
+    before_the_choice = copy.deepcopy(base.cfg)
+    del before_the_choice["calibration"]["converged_when"]
+    before_the_choice = Plan.from_config(before_the_choice, out="results/x")
+    assert all(before_the_choice.calibration_key(e) == base.calibration_key(e) for e in ("yade", "liggghts"))
     # another target is another calibration
     target = Plan.from_config(base.cfg, out="results/x", target={"cohesion_pa": 1.0})
     assert target.calibration_key("yade") != Plan.from_config(base.cfg, out="r").calibration_key("yade")
