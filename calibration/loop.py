@@ -101,6 +101,17 @@ def interval_within_tolerance(result: dict, target: dict, settings: Settings) ->
                 and dc + half_c <= settings.cohesion_tolerance_fraction)
 
 
+def loop_ends(result: dict, target: dict, settings: Settings) -> bool:
+    """Whether the loop stops after this iteration: it converged, or it asks for intervals
+    inside the tolerance and these are wider than it (or unknown), which no step of the
+    micro-parameters mends: that takes more specimens."""
+    if converged(result, target, settings):
+        return True
+    half_phi, half_c = _half_widths(result, target, settings)
+    return settings.interval_required and not (half_phi <= settings.friction_angle_tolerance_deg
+                                               and half_c <= settings.cohesion_tolerance_fraction)
+
+
 def tolerance_scale(*ratios: float) -> float:
     """How many times the specimens would shrink every 95 % half-width to its tolerance, given
     each half-width over its tolerance: a half-width falls as one over the root of the count.

@@ -322,8 +322,9 @@ properties:
           When an iteration counts as converged and the loop stops. estimate: its c and phi
           lie within the tolerance of the target. interval: their 95 % intervals lie inside
           the tolerance, so the loop steps on from an estimate within it. That can only
-          succeed once the intervals are narrower than the tolerance: with fewer specimens
-          than the history's "about N specimens" the loop runs every round it is allowed.
+          succeed once the intervals are narrower than the tolerance, so the loop stops at
+          intervals wider than it; the history then says how many specimens would narrow
+          them.
         type: string
         enum: [estimate, interval]
         default: estimate

@@ -11,7 +11,8 @@ import math
 
 import pytest
 
-from calibration.loop import Settings, best, converged, propose, score, specimens_for_tolerance
+from calibration.loop import (Settings, best, converged, loop_ends, propose, score,
+                              specimens_for_tolerance)
 
 SETTINGS = Settings(friction_angle_tolerance_deg=1.0, cohesion_tolerance_fraction=0.1,
                     friction_min=0.05, friction_max=1.5, strength_scale_min=1e-4,
@@ -98,6 +99,13 @@ def test_a_loop_that_asks_for_the_interval_steps_on_from_an_estimate_within_tole
     assert best([inside, measured], target, SETTINGS) is measured
     assert best([inside, measured], target, strict) is inside
     assert tolerance_words(strict, 7065.0).startswith("the 95 % intervals of c within +- 706.5 Pa")
+    # the loop steps on from intervals as narrow as the tolerance, and stops at wider ones:
+    # no step of the micro-parameters narrows them
+    assert not loop_ends(measured, target, strict) and loop_ends(measured, target, SETTINGS)
+    six_per_stress = {**measured, "friction_angle_ci95_deg": 2.07}  # the paper's YADE fit
+    assert loop_ends(six_per_stress, target, strict)
+    assert loop_ends({**measured, "cohesion_ci95_pa": 800.0}, target, strict)
+    assert not loop_ends({**six_per_stress, "friction_angle_deg": 35.0}, target, SETTINGS)
     # both engines' loops read it from the config
     from dempipe.config import load_config, validate_config
     from tests.conftest import ROOT

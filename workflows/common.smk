@@ -4,7 +4,7 @@ import json
 from pathlib import Path
 
 from calibration.iteration import chosen_iteration_dir
-from calibration.loop import Settings
+from calibration.loop import Settings, loop_ends
 from calibration.targets import resolve_target
 from dempipe.config import config_name, read_yaml, validate_config
 from dempipe.joblog import logged
@@ -55,12 +55,13 @@ def previous_fits(wildcards):
 
 
 def engine_fits(engine):
-    """Fits of iterations 0, 1, ... up to the first converged one or the iteration limit.
-    Each fit is a checkpoint: the next iteration is planned only once this one is judged."""
+    """Fits of iterations 0, 1, ... up to the one the loop ends at (calibration.loop.loop_ends)
+    or the iteration limit. Each fit is a checkpoint: the next iteration is planned only once
+    this one is judged."""
     fits = []
     for n in range(PLAN.iteration_limit(engine)):
         fits.append(checkpoints.calibration_fit.get(engine=engine, calibration_key=PLAN.calibration_key(engine), iteration=str(n)).output.fit)
-        if json.loads(Path(fits[-1]).read_text())["converged"]:
+        if loop_ends(json.loads(Path(fits[-1]).read_text()), TARGET, SETTINGS[engine]):
             break
     return fits
 
