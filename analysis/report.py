@@ -88,9 +88,10 @@ AGREEMENT_NOTE = (
     "triaxial specimen chooses its own under axisymmetric loading, and its specimen lies "
     "between rigid frames: a box reads a higher phi than a triaxial "
     "test on dense packings, and a steeper line meets the axis lower, so its c differs too. "
-    "Its size moves its phi as well: on an earlier soil a box twice the paper's read a "
-    "lower one (docs/physics.md; config/size_study.yaml measures it again with "
-    "yade_shear_box in size_study.tests). "
+    "Its size moves its phi as well: on the paper config's calibrated soil a box of twice "
+    "its 1600 spheres read phi 7.5 +- 4.2 deg lower, nearer the triaxial's (8.9 +- 5.1 deg "
+    "on an earlier soil; docs/physics.md, measured with yade_shear_box in "
+    "size_study.tests). "
     "The LIGGGHTS box tests the bin's soil, another contact model calibrated to the "
     "same target; its difference is that of the two calibrations' outcomes.")
 

@@ -100,8 +100,9 @@ calibration:
 size_study:
   particle_factors: [0.5, 1, 2]
   # each engine's calibration test. The YADE box (a check of the YADE soil) was size-studied
-  # on an earlier soil at 0.01 m/s (f253f6a); on this soil only its 1600-sphere box was
-  # measured, three specimens a stress (docs/physics.md): add yade_shear_box to study it
+  # on this soil with three specimens a stress (tests: [yade_shear_box], one-off at c7a6df8;
+  # docs/physics.md): phi 54.13 -> 46.58 deg from 1600 to 3200 spheres, 18 runs beyond the
+  # 1600-sphere ones, 8659 s of engine time; six specimens would take about 5.8 h of it
   tests: [yade_triaxial, liggghts_shear_box]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
