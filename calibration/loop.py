@@ -90,6 +90,13 @@ def _half_widths(result: dict, target: dict, settings: Settings) -> np.ndarray:
     return np.array([result["friction_angle_ci95_deg"], result["cohesion_ci95_pa"] / scale])
 
 
+def _width_ratios(result: dict, target: dict, settings: Settings) -> tuple[float, float]:
+    """Each 95 % half-width over its tolerance (phi, c); nan when an interval is unknown."""
+    half_phi, half_c = _half_widths(result, target, settings)
+    return (half_phi / settings.friction_angle_tolerance_deg,
+            half_c / settings.cohesion_tolerance_fraction)
+
+
 def interval_within_tolerance(result: dict, target: dict, settings: Settings) -> bool:
     """Whether both 95 % intervals lie inside the tolerance around the target (False when an
     interval is unknown: two points leave none)."""
@@ -107,9 +114,8 @@ def loop_ends(result: dict, target: dict, settings: Settings) -> bool:
     micro-parameters mends: that takes more specimens."""
     if converged(result, target, settings):
         return True
-    half_phi, half_c = _half_widths(result, target, settings)
-    return settings.interval_required and not (half_phi <= settings.friction_angle_tolerance_deg
-                                               and half_c <= settings.cohesion_tolerance_fraction)
+    return settings.interval_required and not all(
+        ratio <= 1.0 for ratio in _width_ratios(result, target, settings))
 
 
 def tolerance_scale(*ratios: float) -> float:
@@ -123,9 +129,7 @@ def specimens_for_tolerance(result: dict, target: dict, settings: Settings) -> i
     """How many specimens the fit would need for both 95 % half-widths to shrink to the
     tolerance, at the scatter it has (``tolerance_scale``). None when an interval is
     unknown."""
-    half_phi, half_c = _half_widths(result, target, settings)
-    ratios = (half_phi / settings.friction_angle_tolerance_deg,
-              half_c / settings.cohesion_tolerance_fraction)
+    ratios = _width_ratios(result, target, settings)
     if not all(math.isfinite(ratio) for ratio in ratios):
         return None
     return math.ceil(result["points"] * tolerance_scale(*ratios))
