@@ -66,7 +66,7 @@ class Engine:
     def command(self, input_name: str, threads: int, ranks: int,
                 launcher: str = "mpirun") -> list[str]:
         if self.name == "yade":
-            return [self.executable, "-j", str(threads), "-n", "-x", input_name]
+            return [self.executable, "-j", str(threads), "-n", "-x", YADE_LAUNCHER]
         cmd = [self.executable, "-in", input_name, "-log", "none", "-echo", "screen"]
         if ranks == 1 and launcher == "mpirun":
             return cmd
@@ -82,6 +82,19 @@ MPI_LAUNCHERS = {
     "mpirun": ("mpirun", "-np"),
     "srun": ("srun", "--overlap", "--mpi=pmix", "--ntasks"),
 }
+
+
+# YADE (2023.02a) makes a scratch folder /tmp/yade-XXXXXX at start-up and never removes it:
+# one empty folder a run, thousands on a node after a study. TMPDIR does not move it. So a run
+# goes through this launcher, staged beside the rendered script, which executes the script
+# in YADE's own namespace and removes the folder on the way out, failed runs included (one
+# killed at its time limit still leaves its folder). The script, and so its hash, is left as
+# rendered.
+YADE_LAUNCHER = "_dempipe_yade.py"
+YADE_LAUNCHER_TEXT = """import atexit, os, shutil
+atexit.register(shutil.rmtree, os.path.dirname(O.tmpFilename()), True)
+exec(compile(open({script!r}).read(), {script!r}, "exec"))
+"""
 
 
 ENGINES = {
@@ -228,6 +241,8 @@ def run_engine(
     stage = Path(tempfile.mkdtemp(dir=stage_parent, prefix=f".{engine}-run-"))
     try:
         shutil.copyfile(input_path, stage / input_path.name)
+        if engine == "yade":
+            (stage / YADE_LAUNCHER).write_text(YADE_LAUNCHER_TEXT.format(script=input_path.name))
         for name, src in (inputs or {}).items():
             os.symlink(Path(src).resolve(), stage / name)
         cmd = spec.command(input_path.name, threads, ranks, launcher)

@@ -14,6 +14,7 @@ import json
 import os
 import signal
 import sys
+import tempfile
 import textwrap
 import threading
 import time
@@ -27,9 +28,17 @@ from dempipe.stage import context_path, prepare_and_run
 engine = pytest.mark.engine
 
 YADE_STUB = """#!{python}
-import runpy, sys
+import os, runpy, sys, tempfile
 print("Welcome to Yade 0.0-stub", flush=True)
-runpy.run_path(sys.argv[-1], run_name="__main__")
+scratch = tempfile.mkdtemp(prefix="yade-")  # as YADE does, and leaves behind
+
+
+class Omega:
+    def tmpFilename(self):
+        return os.path.join(scratch, "tmp-0")
+
+
+runpy.run_path(sys.argv[-1], init_globals={{"O": Omega()}}, run_name="__main__")
 """
 LIGGGHTS_STUB = """#!{python}
 import sys, time
@@ -118,6 +127,27 @@ def test_successful_run_moves_outputs_and_records_provenance(tmp_path):
     assert 20 < record["peak_memory_mb"] < 2000
     assert len(record["input_sha256"]) == 64 and "out.csv" in record["outputs_sha256"]
     assert "DEMPIPE done" in (tmp_path / "results" / "run.log").read_text()
+
+
+@engine
+@pytest.mark.parametrize("ending", ["print('DEMPIPE done')", "raise ValueError('midway')"])
+def test_a_yade_run_removes_the_scratch_folder_yade_makes(tmp_path, ending):
+    body = f"""
+        import os
+        open("out.csv", "w").write("x\\n1\\n")
+        print("DEMPIPE scratch " + os.path.dirname(O.tmpFilename()), flush=True)
+        assert os.path.isdir(os.path.dirname(O.tmpFilename()))
+        {ending}
+    """
+    try:
+        record = run_yade(tmp_path, body)
+    except EngineError:
+        record = None
+    log = (tmp_path / "results" / "run.log").read_text()
+    scratch = log.split("DEMPIPE scratch ")[1].split()[0]
+    assert scratch.startswith(tempfile.gettempdir()) and "yade-" in scratch
+    assert not os.path.exists(scratch)
+    assert (record is None) == ending.startswith("raise")
 
 
 def test_python_exception_midway_fails_and_leaves_no_output(tmp_path, stubs):
