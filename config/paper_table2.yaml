@@ -73,7 +73,8 @@ shear_box:
   shear_velocity_m_s: 0.01
   max_shear_displacement: 0.12
   # I = 2.3e-3 at 1 kPa, 7.4e-4 at 10 kPa: where this LIGGGHTS calibration was measured.
-  # config/paper.yaml now shears at I = 1.0e-3 at every stress; this one was not rerun so.
+  # config/paper.yaml shears at I = 1.0e-3 at every stress; this calibration, tried so, did
+  # not converge in four rounds (docs/physics.md, "The paper's case, measured").
   max_inertial_number: 2.5e-3
 
 calibration:
