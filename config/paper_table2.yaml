@@ -74,7 +74,8 @@ shear_box:
   max_shear_displacement: 0.12
   # I = 2.3e-3 at 1 kPa, 7.4e-4 at 10 kPa: where this LIGGGHTS calibration was measured.
   # config/paper.yaml shears at I = 1.0e-3 at every stress; this calibration, tried so, did
-  # not converge in four rounds (docs/physics.md, "The paper's case, measured").
+  # not converge in four rounds; from friction 0.2716, plasticity depth 0.0010389 it did in
+  # one (docs/physics.md, "The paper's case, measured"). Its passes ran at 0.01 m/s.
   max_inertial_number: 2.5e-3
 
 calibration:
