@@ -38,7 +38,7 @@ from soil_bin.contexts import PASS_SKIN_RADII
 from soil_bin.passes import place_for_pass, render_pass
 
 ROOT = Path(__file__).resolve().parent.parent
-HANDWRITTEN = re.compile(r"HANDWRITTEN particles (\d+) steps (\d+) consolidation (\d+)")
+HANDWRITTEN = re.compile(r"HANDWRITTEN particles (\d+) steps (\d+) consolidation (\d+) scratch (\S+)")
 
 
 def cloud_csv(context: dict) -> tuple[float, str]:
@@ -84,6 +84,8 @@ def triaxial_overhead(config_path: Path, out: Path, repeats: int, max_strain: fl
         wall = time.monotonic() - start
         write_text(out / f"handwritten{i}.log", done.stdout + done.stderr)
         found = HANDWRITTEN.search(done.stdout)
+        if found:  # YADE never removes its scratch folder; the toolkit's launcher does (runner)
+            shutil.rmtree(found.group(4), ignore_errors=True)
         if done.returncode != 0 or not found:
             raise RuntimeError(f"hand-written triaxial failed:\n{done.stdout[-2000:]}{done.stderr[-2000:]}")
         handwritten = int(found.group(1)) * int(found.group(2)) / wall

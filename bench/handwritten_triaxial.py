@@ -7,6 +7,7 @@
 # Usage: yade -j1 -n -x handwritten_triaxial.py params.json cloud.csv
 import json
 import math
+import os
 import sys
 
 p = json.load(open(sys.argv[1]))
@@ -94,4 +95,5 @@ def step():
 O.engines = O.engines + [PyRunner(iterPeriod=p["record_every"], command="step()")]
 O.run()
 O.wait()
-print("HANDWRITTEN particles %d steps %d consolidation %d" % (n, O.iter, consolidation))
+print("HANDWRITTEN particles %d steps %d consolidation %d scratch %s"
+      % (n, O.iter, consolidation, os.path.dirname(O.tmpFilename())))
