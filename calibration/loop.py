@@ -13,7 +13,9 @@ c from 0.5 to 22 kPa), so the search works on
     x = (mu, ln k),   y = (phi [deg], asinh(c / c_ref)),   c_ref = c_scale / 10,
 where asinh is logarithmic for large c and still defined for the small negative cohesions a
 fit can return. It is Broyden's method on y(x) - y_target from a diagonal Jacobian (dphi/dmu
-~ 80 deg, d asinh(c/c_ref) / d ln k ~ 1), each step scaled down as a whole to |d mu| <= 0.15
+~ 80 deg, d asinh(c/c_ref) / d ln k ~ 1), each row of it updated only by a change that
+lies outside its two fits' 95 % intervals (an update from noise divided by a small step is
+large and wrong: the Table 2 soil's loop overshot so, docs/physics.md), each step scaled down as a whole to |d mu| <= 0.15
 and a factor of 5 in k, then kept inside the configured bounds. Convergence is judged on c and phi themselves.
 """
 
@@ -155,14 +157,32 @@ def _residual(entry: dict, target: dict, settings: Settings) -> np.ndarray:
                      - math.asinh(target["cohesion_pa"] / reference)])
 
 
+def _resolved(before: dict, after: dict, target: dict, settings: Settings) -> np.ndarray:
+    """Per output (phi, c), whether its change between two fits exceeds their 95 % half-widths
+    in quadrature: a change inside the fits' noise carries no slope. True where a fit has no
+    interval (two points leave none)."""
+    reference = settings.cohesion_scale(target["cohesion_pa"]) / 10.0
+
+    def widths(entry):  # on _residual's axes; asinh's slope at the fitted c
+        return np.array([entry.get("friction_angle_ci95_deg", math.nan),
+                         entry.get("cohesion_ci95_pa", math.nan)
+                         / math.hypot(reference, entry["cohesion_pa"])])
+
+    change = np.abs(_residual(after, target, settings) - _residual(before, target, settings))
+    noise = np.hypot(widths(before), widths(after))
+    return ~(change <= noise)
+
+
 def jacobian(history: list[dict], target: dict, settings: Settings) -> np.ndarray:
-    """Broyden's rank-one updates of the initial Jacobian along the iterations so far."""
+    """Broyden's rank-one updates of the initial Jacobian along the iterations so far, each
+    row only from a change its fits resolve."""
     jac = INITIAL_JACOBIAN.copy()
     for before, after in zip(history, history[1:]):
         dx = _x(after) - _x(before)
         df = _residual(after, target, settings) - _residual(before, target, settings)
         if dx @ dx > 1e-12:
-            candidate = jac + np.outer(df - jac @ dx, dx) / (dx @ dx)
+            rows = _resolved(before, after, target, settings)
+            candidate = jac + np.outer(rows * (df - jac @ dx), dx) / (dx @ dx)
             # an update that makes the model lose the expected monotonic trends is noise
             if candidate[0, 0] > 1.0 and candidate[1, 1] > 0.05:
                 jac = candidate

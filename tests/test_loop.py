@@ -62,6 +62,36 @@ def test_proposal_moves_each_parameter_the_right_way():
     assert micro["friction"] < 0.3 and micro["strength_scale"] > 1.0
 
 
+# Table 2's LIGGGHTS soil at inertial number 1e-3, rounds 0-2 of its loop (measured fits)
+TABLE2_TARGET = {"cohesion_pa": 722.0, "friction_angle_deg": 31.85}
+TABLE2_ROUNDS = [
+    {"friction": 0.313, "strength_scale": 1.0, "cohesion_pa": 608.0, "cohesion_ci95_pa": 153.0,
+     "friction_angle_deg": 33.43, "friction_angle_ci95_deg": 0.89},
+    {"friction": 0.293, "strength_scale": 1.147, "cohesion_pa": 570.0, "cohesion_ci95_pa": 140.0,
+     "friction_angle_deg": 33.21, "friction_angle_ci95_deg": 0.81},
+    {"friction": 0.276, "strength_scale": 1.382, "cohesion_pa": 596.0, "cohesion_ci95_pa": 109.0,
+     "friction_angle_deg": 34.25, "friction_angle_ci95_deg": 0.61},
+]
+
+
+def test_a_change_inside_its_fits_intervals_does_not_bend_the_model():
+    from calibration.loop import INITIAL_JACOBIAN, jacobian
+
+    # round 0 -> 1: phi -0.22 deg and c -38 Pa, each inside its two fits' intervals
+    assert (jacobian(TABLE2_ROUNDS[:2], TABLE2_TARGET, SETTINGS) == INITIAL_JACOBIAN).all()
+    # round 1 -> 2: phi +1.04 deg, outside +-1.01 in quadrature, updates the phi row alone
+    jac = jacobian(TABLE2_ROUNDS, TABLE2_TARGET, SETTINGS)
+    assert (jac[1] == INITIAL_JACOBIAN[1]).all() and jac[0, 1] > 1.0
+    # trusted blindly, c's 26 Pa over a 20 % step in k had left c almost blind to k (0.19
+    # against 1), and the loop multiplied k by 2.15 and cut the friction by 0.15: phi fell
+    # 5.0 deg where 2.4 were asked for
+    micro = propose(TABLE2_ROUNDS, TABLE2_TARGET, SETTINGS)
+    assert 0.276 - micro["friction"] < 0.1 and micro["strength_scale"] / 1.382 < 1.5
+    # the same change with narrow intervals is resolved and updates c's row too
+    sharp = [{**r, "cohesion_ci95_pa": 1.0, "friction_angle_ci95_deg": 0.01} for r in TABLE2_ROUNDS]
+    assert jacobian(sharp[1:], TABLE2_TARGET, SETTINGS)[1, 1] < 0.5
+
+
 def test_convergence_and_score():
     target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
     assert converged({"cohesion_pa": 7700.0, "friction_angle_deg": 32.9}, target, SETTINGS)
