@@ -3,8 +3,9 @@
 # docs/physics.md, "Table 2 contradicts itself"), at Table 2's stresses. Otherwise
 # config/paper.yaml. Results land in results/paper_table2/. Converged means c within +- 500 Pa
 # (10 % of 722 Pa would be 72 Pa, finer than a fit through 18 specimens resolves: the
-# calibration loop's floor) and phi within +- 1 deg. Run whole at dbe6af5 (86 min 53 s on 2
-# cores, measured): README, "Table 2's own peaks".
+# calibration loop's floor) and phi within +- 1 deg. Run whole at 566089b with the LIGGGHTS
+# calibration's 18 boxes made before (each input rendered again hashed as its provenance
+# says): 59 min 49 s on 2 cores, measured; README, "Table 2's own peaks".
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
 
@@ -70,13 +71,14 @@ triaxial:
 shear_box:
   specimen_particles: 1600        # as config/paper.yaml: 10 largest diameters wide (ASTM D3080)
   normal_stresses_pa: [1000, 4000, 10000]
-  shear_velocity_m_s: 0.01
+  shear_velocity_m_s: 0.00426     # as config/paper.yaml: I = 1.0e-3 at 1 kPa
+  speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
-  # I = 2.3e-3 at 1 kPa, 7.4e-4 at 10 kPa: where this LIGGGHTS calibration was measured.
-  # config/paper.yaml shears at I = 1.0e-3 at every stress; this calibration, tried so, did
-  # not converge in four rounds; from friction 0.2716, plasticity depth 0.0010389 it did in
-  # one (docs/physics.md, "The paper's case, measured"). Its passes ran at 0.01 m/s.
-  max_inertial_number: 2.5e-3
+  # At 0.01 m/s at every stress (I = 2.3e-3 at 1 kPa) this calibration had converged from
+  # friction 0.313, depth 0.00085 (c = 717 +- 159 Pa, phi = 32.82 +- 0.93 deg); at these
+  # speeds, from there, it did not in four rounds (docs/physics.md, "The paper's case,
+  # measured").
+  max_inertial_number: 1.0e-3
 
 calibration:
   target:
@@ -101,16 +103,15 @@ calibration:
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
   # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. One specimen per stress on
-  # the 1600-sphere box (measured): friction 0.25 at depth 0.0025 read c = 1523 Pa, phi = 32.0
-  # deg; 0.248 at 0.00128, 1086 Pa and 29.4 deg; 0.313 at 0.00060, 513 Pa and 32.5 deg. The
-  # start is the last friction at the depth where c, interpolated in log depth, meets 722 Pa;
-  # with six specimens per stress round 1 converged here: c = 717 +- 159 Pa, phi = 32.82 +-
-  # 0.93 deg (measured).
-  friction: 0.313
+  # until the LIGGGHTS shear box gives the target's c and phi. At these speeds, from friction
+  # 0.313, depth 0.00085, four rounds of the loop read phi = 33.43, 33.21, 34.25 and 29.25 deg
+  # (c 570-1087 Pa); a plane through their c and phi, each linear in friction and log depth,
+  # places this start, where one round, six specimens per stress, read c = 652 +- 229 Pa,
+  # phi = 32.79 +- 1.36 deg (measured: docs/physics.md, "The paper's case, measured").
+  friction: 0.2716
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.00085
+  plasticity_depth: 0.0010389
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
   # stress and unloaded before use, the way a soil bin is compacted.
