@@ -3,9 +3,9 @@
 # docs/physics.md, "Table 2 contradicts itself"), at Table 2's stresses. Otherwise
 # config/paper.yaml. Results land in results/paper_table2/. Converged means c within +- 500 Pa
 # (10 % of 722 Pa would be 72 Pa, finer than a fit through 18 specimens resolves: the
-# calibration loop's floor) and phi within +- 1 deg. Run whole at 566089b with the LIGGGHTS
-# calibration's 18 boxes made before (each input rendered again hashed as its provenance
-# says): 59 min 49 s on 2 cores, measured; README, "Table 2's own peaks".
+# calibration loop's floor) and phi within +- 1 deg. Run whole at 55aabc6 with this config and
+# the LIGGGHTS calibration's 18 boxes made before (each input rendered again hashed as its
+# provenance says): 59 min 49 s on 2 cores, measured; README, "Table 2's own peaks".
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
 
