@@ -69,6 +69,9 @@ def stubs(tmp_path, monkeypatch):
         path.write_text(text.format(python=sys.executable))
         path.chmod(0o755)
     monkeypatch.setenv("PATH", f"{folder}{os.pathsep}{os.environ['PATH']}")
+    # the stub yade's scratch folder: a run the tests kill leaves it here, not in /tmp
+    (tmp_path / "tmp").mkdir()
+    monkeypatch.setenv("TMPDIR", str(tmp_path / "tmp"))
     return folder
 
 
