@@ -15,8 +15,9 @@ where asinh is logarithmic for large c and still defined for the small negative 
 fit can return. It is Broyden's method on y(x) - y_target from a diagonal Jacobian (dphi/dmu
 ~ 80 deg, d asinh(c/c_ref) / d ln k ~ 1), each row of it updated only by a change that
 lies outside its two fits' 95 % intervals (an update from noise divided by a small step is
-large and wrong: the Table 2 soil's loop overshot so, docs/physics.md), each step scaled down as a whole to |d mu| <= 0.15
-and a factor of 5 in k, then kept inside the configured bounds. Convergence is judged on c and phi themselves.
+large and wrong: the Table 2 soil's loop overshot so, docs/physics.md), each step scaled
+down as a whole to |d mu| <= 0.15 and a factor of 5 in k, then kept inside the configured
+bounds. Convergence is judged on c and phi themselves.
 """
 
 from __future__ import annotations
@@ -149,28 +150,30 @@ def _x(entry: dict) -> np.ndarray:
     return np.array([entry["friction"], math.log(entry["strength_scale"])])
 
 
+def _cohesion_reference(target: dict, settings: Settings) -> float:
+    """c_ref of the search's asinh(c / c_ref) axis."""
+    return settings.cohesion_scale(target["cohesion_pa"]) / 10.0
+
+
 def _residual(entry: dict, target: dict, settings: Settings) -> np.ndarray:
     """y(x) - y_target in the search's transformed outputs."""
-    reference = settings.cohesion_scale(target["cohesion_pa"]) / 10.0
+    reference = _cohesion_reference(target, settings)
     return np.array([entry["friction_angle_deg"] - target["friction_angle_deg"],
                      math.asinh(entry["cohesion_pa"] / reference)
                      - math.asinh(target["cohesion_pa"] / reference)])
 
 
-def _resolved(before: dict, after: dict, target: dict, settings: Settings) -> np.ndarray:
-    """Per output (phi, c), whether its change between two fits exceeds their 95 % half-widths
-    in quadrature: a change inside the fits' noise carries no slope. True where a fit has no
-    interval (two points leave none)."""
-    reference = settings.cohesion_scale(target["cohesion_pa"]) / 10.0
+def _noise(before: dict, after: dict, target: dict, settings: Settings) -> np.ndarray:
+    """The 95 % half-widths of two fits in quadrature on _residual's axes (phi, c): a change
+    inside them carries no slope. nan where a fit has no interval (two points leave none)."""
+    reference = _cohesion_reference(target, settings)
 
-    def widths(entry):  # on _residual's axes; asinh's slope at the fitted c
+    def widths(entry):  # asinh's slope at the fitted c
         return np.array([entry.get("friction_angle_ci95_deg", math.nan),
                          entry.get("cohesion_ci95_pa", math.nan)
                          / math.hypot(reference, entry["cohesion_pa"])])
 
-    change = np.abs(_residual(after, target, settings) - _residual(before, target, settings))
-    noise = np.hypot(widths(before), widths(after))
-    return ~(change <= noise)
+    return np.hypot(widths(before), widths(after))
 
 
 def jacobian(history: list[dict], target: dict, settings: Settings) -> np.ndarray:
@@ -181,7 +184,7 @@ def jacobian(history: list[dict], target: dict, settings: Settings) -> np.ndarra
         dx = _x(after) - _x(before)
         df = _residual(after, target, settings) - _residual(before, target, settings)
         if dx @ dx > 1e-12:
-            rows = _resolved(before, after, target, settings)
+            rows = ~(np.abs(df) <= _noise(before, after, target, settings))  # nan noise: updated
             candidate = jac + np.outer(rows * (df - jac @ dx), dx) / (dx @ dx)
             # an update that makes the model lose the expected monotonic trends is noise
             if candidate[0, 0] > 1.0 and candidate[1, 1] > 0.05:
