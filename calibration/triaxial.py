@@ -10,17 +10,19 @@ from dempipe.plan import CALIBRATION_TEMPLATES
 from dempipe.specimen_size import loading_rate
 from dempipe.stage import prepare_and_run, render_input
 
-CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
-                 "porosity", "intact_bonds", "unbalanced_force")
+CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma2_pa", "sigma3_pa", "deviator_pa",
+                 "volumetric_strain", "porosity", "intact_bonds", "unbalanced_force")
 
 
 def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
                      confining_pressure_pa: float) -> dict:
-    """Context of ``yade/triaxial.py.j2``: consolidation at sigma3, bonding, axial loading."""
+    """Context of ``yade/triaxial.py.j2``: consolidation at sigma3, bonding, axial loading
+    (axisymmetric or plane strain)."""
     return {
         **material,
         **specimen(seed, particles, triaxial["specimen_particles"]),
         "boundary": triaxial["boundary"],
+        "loading": triaxial["loading"],
         "sigma3": confining_pressure_pa,
         "strain_rate": loading_rate(triaxial["strain_rate_1_s"], triaxial["rate_with_pressure"],
                                     confining_pressure_pa, triaxial["confining_pressures_pa"]),
@@ -48,6 +50,7 @@ def summarise_curve(curve: pd.DataFrame, residual_fraction: float = 0.1) -> dict
     return {
         "sigma3_pa": float(curve.sigma3_pa.mean()),
         "peak_sigma1_pa": float(curve.sigma1_pa[peak]),
+        "peak_sigma2_pa": float(curve.sigma2_pa[peak]),
         "peak_axial_strain": float(curve.axial_strain[peak]),
         "peak_deviator_pa": float(curve.deviator_pa[peak]),
         "residual_sigma1_pa": float(curve.sigma1_pa[last].mean()),

@@ -180,6 +180,15 @@ properties:
           it the same spheres pack denser and scatter less from seed to seed (docs/physics.md).
         enum: [walls, periodic]
         default: walls
+      loading:
+        description: >-
+          How the specimen is loaded: axisymmetric (triaxial compression, sigma3 held on x and
+          z) or plane_strain (a biaxial test: sigma3 held on x, the z strain held at zero, so
+          sigma2 is what the specimen carries; the strain state of a wide tine's cut and of
+          the shear box). plane_strain needs the periodic boundary. The Coulomb fit takes
+          sigma1 and sigma3 at the peak either way.
+        enum: [axisymmetric, plane_strain]
+        default: axisymmetric
       consolidation_friction:
         description: >-
           Inter-particle friction while the specimen is consolidated (the YADE shear box's

@@ -180,6 +180,10 @@ def _cross_checks(config: dict) -> list[str]:
         if b[key] < 4 * diameter:
             problems.append(f"bin.{key}: value {b[key]} is under four of the largest particle "
                             f"diameters ({4 * diameter:.4g} m); allowed: >= {4 * diameter:.4g}")
+    if t["loading"] == "plane_strain" and t["boundary"] != "periodic":
+        problems.append(f"triaxial.loading: value 'plane_strain' needs triaxial.boundary "
+                        f"'periodic', not {t['boundary']!r}; allowed with {t['boundary']!r}: "
+                        "'axisymmetric'")
     for key, values in (("triaxial.confining_pressures_pa", t["confining_pressures_pa"]),
                         ("shear_box.normal_stresses_pa", config["shear_box"]["normal_stresses_pa"])):
         if any(b_ <= a for a, b_ in zip(values, values[1:])):

@@ -44,7 +44,7 @@ YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_
 CHECK_ONLY_KEYS = ("max_inertial_number",)
 # choices left out of the key at their defaults: calibrations made before the choice existed
 # were made that way, and keep their keys
-KEY_NEUTRAL_DEFAULTS = {"converged_when": "estimate"}
+KEY_NEUTRAL_DEFAULTS = {"converged_when": "estimate", "loading": "axisymmetric"}
 CALIBRATIONS = "results/calibrations"
 FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
                 "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",

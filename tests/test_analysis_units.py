@@ -146,7 +146,7 @@ def test_a_peak_at_the_end_of_loading_is_flagged():
     from calibration.triaxial import summarise_curve
 
     strain = np.linspace(0, 0.1, 101)
-    base = {"sigma3_pa": 1000.0, "deviator_pa": 0.0, "volumetric_strain": 0.0}
+    base = {"sigma2_pa": 1000.0, "sigma3_pa": 1000.0, "deviator_pa": 0.0, "volumetric_strain": 0.0}
     softening = pd.DataFrame({**base, "axial_strain": strain,
                               "sigma1_pa": 1000 + 4000 * np.sin(np.pi * strain / 0.08)})  # synthetic
     hardening = pd.DataFrame({**base, "axial_strain": strain, "sigma1_pa": 1000 + 5e4 * strain})

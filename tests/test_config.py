@@ -174,6 +174,8 @@ def test_yaml_number_without_dot_gets_a_hint(tmp_path, paper_raw):
     (lambda c: c["calibration"].update(start={"friction": 0.2, "strength_scale": 2.0e+4}),
      r"calibration\.start\.strength_scale: value 20000\.0 lies outside"),
     (lambda c: c["calibration"].update(max_iterations=5), r"calibration\.max_iterations: value 5"),
+    (lambda c: c["triaxial"].update(boundary="walls", loading="plane_strain"),
+     r"triaxial\.loading: value 'plane_strain' needs triaxial\.boundary 'periodic', not 'walls'"),
 ])
 def test_cross_checks(raw, change, message):
     change(raw)

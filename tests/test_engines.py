@@ -173,6 +173,26 @@ def test_periodic_cell_packs_denser_than_walls(tmp_path, quick, bonded_material)
     assert 0.30 < porosity["periodic"] < porosity["walls"] - 0.03 < 0.5
 
 
+def test_plane_strain_holds_an_intermediate_stress_and_a_higher_peak(tmp_path, quick,
+                                                                      bonded_material):
+    # The same packing loaded twice at 40 kPa. With its z strain held, the cell carries a
+    # sigma2 between sigma3 and sigma1, and that confinement raises the peak (measured on the
+    # paper's 600 spheres at 4 and 10 kPa: +37-41 % on sigma1).
+    curves = {}
+    for loading in ("axisymmetric", "plane_strain"):
+        config = small(quick, triaxial={"max_axial_strain": 0.06, "loading": loading})
+        pressure = config["triaxial"]["confining_pressures_pa"][-1]
+        run_triaxial_script(config, bonded_material, pressure, tmp_path / loading)
+        curves[loading] = read_curve(tmp_path / loading / "curve.csv")
+    assert (curves["axisymmetric"].sigma2_pa == curves["axisymmetric"].sigma3_pa).all()
+    axisymmetric, plane = (summarise_curve(curves[k]) for k in ("axisymmetric", "plane_strain"))
+    b = ((plane["peak_sigma2_pa"] - plane["sigma3_pa"])
+         / (plane["peak_sigma1_pa"] - plane["sigma3_pa"]))
+    assert 0.1 < b < 0.7
+    assert plane["sigma3_pa"] == pytest.approx(pressure, rel=0.05)
+    assert plane["peak_sigma1_pa"] > 1.1 * axisymmetric["peak_sigma1_pa"]
+
+
 def test_strength_rises_with_confinement_and_gives_finite_friction_angle(triaxial_runs):
     pressures = sorted(triaxial_runs)
     peaks = [summarise_curve(triaxial_runs[p][0])["peak_sigma1_pa"] for p in pressures]

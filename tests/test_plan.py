@@ -238,6 +238,16 @@ def test_configs_on_one_soil_share_their_calibrations(quick_raw):
     del before_the_choice["calibration"]["converged_when"]
     before_the_choice = Plan.from_config(before_the_choice, out="results/x")
     assert all(before_the_choice.calibration_key(e) == base.calibration_key(e) for e in ("yade", "liggghts"))
+    # plane strain is another YADE calibration; axisymmetric loading, the default, keeps the
+    # keys of calibrations made before the choice existed
+    plane = copy.deepcopy(quick_raw)
+    plane["triaxial"]["loading"] = "plane_strain"
+    plane = plan_of(plane)
+    assert plane.calibration_key("yade") != base.calibration_key("yade")
+    assert plane.calibration_key("liggghts") == base.calibration_key("liggghts")
+    before_loading = copy.deepcopy(base.cfg)
+    del before_loading["triaxial"]["loading"]
+    assert Plan.from_config(before_loading, out="r").calibration_key("yade") == base.calibration_key("yade")
     # another target is another calibration
     target = Plan.from_config(base.cfg, out="results/x", target={"cohesion_pa": 1.0})
     assert target.calibration_key("yade") != Plan.from_config(base.cfg, out="r").calibration_key("yade")

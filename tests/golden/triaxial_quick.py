@@ -1,7 +1,8 @@
 # Triaxial compression of a bonded sphere packing in YADE: isotropic consolidation at sigma3
 # (by six walls or in a periodic cell: triaxial_walls.py.j2, triaxial_periodic.py.j2), cohesive
 # bonds made once at every contact, then strain-controlled axial loading along y at constant
-# sigma3. Rendered by calibration.triaxial.triaxial_context.
+# sigma3 (axisymmetric, or in plane strain in the periodic cell). Rendered by
+# calibration.triaxial.triaxial_context.
 # Runs as `yade -n -x` under Debian's Python: imports only yade and the standard library.
 import csv
 import math
@@ -56,7 +57,8 @@ solid = sum(n * 4.0 / 3.0 * math.pi * r**3 for r, n in zip(CLASS_RADII, CLASS_CO
 side = (solid / 0.25) ** (1.0 / 3.0)
 # Boundary of the triaxial specimen: a periodic cell, no walls, deformed by PeriTriaxController
 # (the representative volume of the packing without the looser layer that walls leave).
-# Defines triax, CONSOLIDATED_UNBALANCED, stresses(), dimensions(), porosity() and
+# Loaded axisymmetrically (sigma3 on x and z) or in plane strain (sigma3 on x, no strain along
+# z). Defines triax, CONSOLIDATED_UNBALANCED, stresses(), dimensions(), porosity() and
 # start_loading() for triaxial.py.j2.
 O.periodic = True
 O.cell.hSize = Matrix3(side, 0, 0, 0, side, 0, 0, 0, side)
@@ -76,9 +78,10 @@ CONSOLIDATED_UNBALANCED = 0.05
 
 
 def stresses():
-    """(sigma1, sigma3), compression positive, from the cell's stress tensor (Love-Weber)."""
+    """(sigma1, sigma2, sigma3), compression positive, from the cell's stress tensor
+    (Love-Weber). Consolidation is isotropic in either loading."""
     s = triax.stress
-    return -s[1], -0.5 * (s[0] + s[2])
+    return -s[1], -0.5 * (s[0] + s[2]), -0.5 * (s[0] + s[2])
 
 
 def dimensions():
@@ -93,7 +96,7 @@ def start_loading():
     """Strain rate along y, sigma3 held on x and z.
 
     A strain-controlled axis of PeriTriaxController moves towards its goal (a logarithmic
-    strain) at up to maxStrainRate: the goal lies past the end of the test, so the rate holds.
+    strain) at up to maxStrainRate: y's goal lies past the end of the test, so the rate holds.
     """
     triax.stressMask = 5
     triax.goal = (-SIGMA3, triax.strain[1] + math.log(1 - MAX_STRAIN) - 0.1, -SIGMA3)
@@ -133,7 +136,7 @@ def bonded_pairs():
 # Consolidation: the boundary servos to sigma3 until the sample is in equilibrium at it.
 while True:
     O.run(500, True)
-    s1, s3 = stresses()
+    s1, s2, s3 = stresses()
     if (unbalancedForce() < CONSOLIDATED_UNBALANCED and abs(s1 - SIGMA3) < 0.01 * SIGMA3
             and abs(s3 - SIGMA3) < 0.01 * SIGMA3):
         break
@@ -164,11 +167,11 @@ rows = []
 
 
 def record():
-    s1, s3 = stresses()
+    s1, s2, s3 = stresses()
     width, height, depth = dimensions()
     strain = 1 - height / height0
     volumetric = 1 - width * height * depth / volume0
-    rows.append((strain, s1, s3, s1 - s3, volumetric, porosity(), len(bonded_pairs()),
+    rows.append((strain, s1, s2, s3, s1 - s3, volumetric, porosity(), len(bonded_pairs()),
                  unbalancedForce()))
     print("DEMPIPE progress %.4f %d" % (min(1.0, strain / MAX_STRAIN), O.iter))
     if strain >= MAX_STRAIN:
@@ -182,8 +185,8 @@ O.wait()
 
 with open("curve.csv", "w", newline="") as fh:
     writer = csv.writer(fh)
-    writer.writerow(["axial_strain", "sigma1_pa", "sigma3_pa", "deviator_pa", "volumetric_strain",
-                     "porosity", "intact_bonds", "unbalanced_force"])
+    writer.writerow(["axial_strain", "sigma1_pa", "sigma2_pa", "sigma3_pa", "deviator_pa",
+                     "volumetric_strain", "porosity", "intact_bonds", "unbalanced_force"])
     writer.writerows(("%.8g" % v for v in row) for row in rows)
 
 # The specimen after loading, for its picture: spheres, and every initial bond with its state.
