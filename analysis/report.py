@@ -213,6 +213,11 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
          "friction_angle_deg": calibration["shear_box_friction_angle_deg"],
          "friction_angle_ci95_deg": calibration["shear_box_friction_angle_ci95_deg"],
          "note": "calibrated YADE material; one specimen per stress"},
+        {"source": "YADE shear box, across its plane",
+         **{key: calibration["shear_box_across_plane"][key] for key in (
+             "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg")},
+         "note": "the same peaks less the frames' edges' part, {:.0%}-{:.0%} of them".format(
+             *calibration["shear_box_across_plane"]["edge_share_at_peak"])},
     ], columns=["source", "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",
                 "friction_angle_ci95_deg", "note"])
     figure_html = [_figure(name, Path(path), captions[name])

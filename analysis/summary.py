@@ -112,6 +112,8 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "shear_box_cohesion_ci95_pa": shear["cohesion_ci95_pa"],
             "shear_box_friction_angle_deg": shear["friction_angle_deg"],
             "shear_box_friction_angle_ci95_deg": shear["friction_angle_ci95_deg"],
+            # its spheres' own shear across the plane, the frames' edges' part taken out
+            "shear_box_across_plane": shear["across_plane"],
             "test_agreement": virtual_test_agreement(material, liggghts, shear),
             # the shared calibration folders (results/calibrations/<engine>/<key>/) used
             "calibration_keys": {engine: os.path.basename(os.path.dirname(inputs[f"{engine}_material"]))

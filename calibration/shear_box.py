@@ -24,7 +24,8 @@ from dempipe.stage import prepare_and_run, render_input
 from meshes.surface import grid_quad, write_stl
 
 SHEAR_COLUMNS = ("shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_displacement_m")
-YADE_COLUMNS = SHEAR_COLUMNS + ("intact_bonds",)
+# edge_tau_pa: the part of tau the YADE frames' edges carry (templates/yade/shear_box.py.j2)
+YADE_COLUMNS = SHEAR_COLUMNS + ("intact_bonds", "edge_tau_pa")
 LIGGGHTS_COLUMNS = SHEAR_COLUMNS + ("contacts",)
 
 
@@ -269,7 +270,8 @@ def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float,
     ``peak_at_end``: the smoothed curve has no peak before the test's limit displacement,
     so the largest stress is the one at the limit: failure read at a stated displacement,
     the usual rule when a test shows no peak."""
-    read = _moving_mean(curve[["tau_pa", "normal_stress_pa"]], window_fraction)
+    read = _moving_mean(curve[[c for c in ("tau_pa", "normal_stress_pa", "edge_tau_pa")
+                               if c in curve]], window_fraction)
     peak = read.tau_pa.idxmax()
     displacement = curve.shear_displacement_m
     summary = {
@@ -284,6 +286,8 @@ def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float,
     if "intact_bonds" in curve:
         summary.update(bonds_initial=int(curve.intact_bonds.iloc[0]),
                        bonds_final=int(curve.intact_bonds.iloc[-1]))
+    if "edge_tau_pa" in read:
+        summary["edge_tau_at_peak_pa"] = float(read.edge_tau_pa[peak])
     return summary
 
 
@@ -301,10 +305,22 @@ def fit_shear(table: pd.DataFrame):
     return fit_coulomb(table.normal_stress_at_peak_pa, table.peak_tau_pa)
 
 
+def across_plane(table: pd.DataFrame) -> dict:
+    """Where a table's peaks say what the frames' edges carried (YADE's box): the Coulomb
+    line of the spheres' own shear across the plane, the edges' part taken out, and the
+    edges' share of the peaks (smallest, largest)."""
+    share = table.edge_tau_at_peak_pa / table.peak_tau_pa
+    return {**fit_coulomb(table.normal_stress_at_peak_pa,
+                          table.peak_tau_pa - table.edge_tau_at_peak_pa).as_dict(),
+            "edge_share_at_peak": [float(share.min()), float(share.max())]}
+
+
 def tabulate_shear(runs, table_path, fit_path=None, *, engine: str) -> dict:
     table = shear_strength_table(runs, engine)
     write_csv(table_path, table)
     fit = fit_shear(table).as_dict()
+    if "edge_tau_at_peak_pa" in table:
+        fit["across_plane"] = across_plane(table)
     if fit_path is not None:
         write_json(fit_path, fit)
     return fit

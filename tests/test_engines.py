@@ -210,7 +210,7 @@ def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_materia
     # stress acting at each peak.
     config = small(quick, shear_box={"max_shear_displacement": 0.05, "specimen_particles": 150},
                    triaxial={"consolidation_friction": 0.0})
-    peaks = {}
+    peaks, shares = {}, {}
     for stress in config["shear_box"]["normal_stresses_pa"]:
         folder = tmp_path / f"s{stress:g}"
         render_input("yade/shear_box.py.j2", shear_box_context(
@@ -226,8 +226,13 @@ def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_materia
         assert curve.normal_stress_pa.median() == pytest.approx(stress, rel=0.15)
         assert summary["bonds_final"] < summary["bonds_initial"] == record["reported"]["bonds_initial"]
         peaks[stress] = summary["peak_tau_pa"]
+        shares[stress] = summary["edge_tau_at_peak_pa"] / summary["peak_tau_pa"]
     low, *_, high = sorted(peaks)
     assert 0 < peaks[low] < peaks[high]
+    # the frames' edges resist the shear, never drive it, and the spheres across the plane
+    # carry most of it (measured: 15-25 % of the peaks here, 8-13 % in Table 2's 1600-sphere
+    # box, where the spheres' own forces across the plane were summed to check it)
+    assert all(0 < share < 0.5 for share in shares.values())
 
 
 def liggghts_shear_run(folder, config, micro, stress):

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from calibration.iteration import history_table
-from calibration.shear_box import STRENGTH_WINDOW, summarise_shear
+from calibration.shear_box import STRENGTH_WINDOW, across_plane, summarise_shear
 
 
 def synthetic_curve(tau):
@@ -53,3 +53,22 @@ def test_the_history_counts_the_specimens_without_a_peak(quick):
            "points": 3, "cohesion_pa": 1000.0, "friction_angle_deg": 45.0}
     table = history_table([fit], "liggghts", {key: quick[key] for key in ("contact", "liggghts_soil")})
     assert table.peaks_at_end.tolist() == [2]
+
+
+def test_the_frames_edge_part_comes_off_the_peaks_before_the_plane_is_fitted():
+    # synthetic peaks: tau = 1000 + 0.8 sigma, of which the edges carry 100 + 0.1 sigma
+    sigma = np.array([1000.0, 4000.0, 10000.0])
+    table = pd.DataFrame({"normal_stress_at_peak_pa": sigma, "peak_tau_pa": 1000 + 0.8 * sigma,
+                          "edge_tau_at_peak_pa": 100 + 0.1 * sigma})
+    plane = across_plane(table)
+    assert plane["cohesion_pa"] == pytest.approx(900.0)
+    assert plane["friction_angle_deg"] == pytest.approx(np.degrees(np.arctan(0.7)))
+    shares = (100 + 0.1 * sigma) / (1000 + 0.8 * sigma)
+    assert plane["edge_share_at_peak"] == pytest.approx([shares.min(), shares.max()])
+
+
+def test_the_yade_reading_takes_the_edges_part_at_the_peak():
+    tau = np.array([0.0, 3000.0, 5000.0, 4000.0, 3500.0])
+    curve = synthetic_curve(tau).assign(edge_tau_pa=[0.0, 200.0, 600.0, 300.0, 250.0])
+    summary = summarise_shear(curve, 4000.0, STRENGTH_WINDOW["yade"])
+    assert summary["peak_tau_pa"] == 5000.0 and summary["edge_tau_at_peak_pa"] == 600.0

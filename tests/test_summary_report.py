@@ -74,7 +74,13 @@ def run(tmp_path):
         # the YADE box reads a stronger soil than the triaxial test
         "shear_fit": write(out / "shear_box/fit.json", {"cohesion_pa": 15080.0, "friction_angle_deg": 44.7,
                                                          "cohesion_ci95_pa": 27353.0,
-                                                         "friction_angle_ci95_deg": 89.6}),
+                                                         "friction_angle_ci95_deg": 89.6,
+                                                         "across_plane": {
+                                                             "cohesion_pa": 14020.0,
+                                                             "friction_angle_deg": 41.3,
+                                                             "cohesion_ci95_pa": 25011.0,
+                                                             "friction_angle_ci95_deg": 80.2,
+                                                             "edge_share_at_peak": [0.081, 0.127]}}),
         "drafts": write(out / "passes/draft.csv", pool_replicates(passes)),
     }
     write(out / "passes/passes.csv", passes)
@@ -154,6 +160,10 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     row = page[page.index("YADE shear box (check)"):]
     row = row[:row.index("</tr>")]
     assert "27353" in row and "89.6" in row
+    # and beside it the same peaks without the frames' edges' part, with that part's range
+    row = page[page.index("YADE shear box, across its plane"):]
+    row = row[:row.index("</tr>")]
+    assert "14020" in row and "80.2" in row and "8%-13% of them" in row
     assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
     assert "about 14 specimens would narrow them to it" in page
     assert "Table 2: calibration history, liggghts" in page

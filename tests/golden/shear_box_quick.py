@@ -142,6 +142,20 @@ max_displacement = MAX_DISPLACEMENT_FRACTION * side
 rows = []
 
 
+def far_side_x(frame, below):
+    """x-force on a frame's facets from the spheres centred across the shear plane from it
+    (below it for the upper frame), which only the frame's edge at the plane can touch. A
+    contact's force acts on id2, its opposite on id1."""
+    total = 0.0
+    for facet in frame:
+        for i in O.interactions.withBody(facet):
+            sphere = i.id2 if i.id1 == facet else i.id1
+            if i.isReal and (O.bodies[sphere].state.pos[2] < plane) == below:
+                force = i.phys.normalForce + i.phys.shearForce
+                total += force[0] if i.id2 == facet else -force[0]
+    return total
+
+
 def record():
     displacement = VELOCITY * (O.time - start_time)
     area = side * (side - displacement)
@@ -149,8 +163,11 @@ def record():
     lower_x = sum(O.forces.f(i)[0] for i in lower)
     # particles push the upper frame back (-x) and the lower frame forward (+x)
     tau = 0.5 * (lower_x - upper_x) / area
+    # The part of tau the frames' edges carry: with each half in equilibrium, tau is the
+    # spheres' own shear across the plane plus this.
+    edge_tau = (far_side_x(lower, False) - far_side_x(upper, True)) / area
     rows.append((displacement, tau, lid_force() / area, lid_body.state.pos[2] - lid0,
-                 len(bonded_pairs())))
+                 len(bonded_pairs()), edge_tau))
     print("DEMPIPE progress %.4f %d" % (min(1.0, displacement / max_displacement), O.iter))
     if displacement >= max_displacement:
         O.pause()
@@ -164,7 +181,7 @@ O.wait()
 with open("shear.csv", "w", newline="") as fh:
     writer = csv.writer(fh)
     writer.writerow(["shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_displacement_m",
-                     "intact_bonds"])
+                     "intact_bonds", "edge_tau_pa"])
     writer.writerows(("%.8g" % v for v in row) for row in rows)
 
 print("DEMPIPE particles %d" % len(spheres))
