@@ -11,6 +11,7 @@ include: "workflows/soil_bin.smk"
 include: "workflows/passes.smk"
 include: "workflows/calibration.smk"
 include: "workflows/shear_box.smk"
+include: "workflows/liggghts_triaxial.smk"
 include: "workflows/size_study.smk"
 include: "workflows/figures.smk"
 include: "workflows/summary.smk"
@@ -28,6 +29,7 @@ localrules:
     calibration_fit,
     calibration_result,
     shear_box_fit,
+    liggghts_triaxial_fit,
     size_fit,
     size_study,
     draft_table,

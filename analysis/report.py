@@ -100,7 +100,12 @@ AGREEMENT_NOTE = (
     "on an earlier soil; docs/physics.md, measured with yade_shear_box in "
     "size_study.tests). "
     "The LIGGGHTS box tests the bin's soil, another contact model calibrated to the "
-    "same target; its difference is that of the two calibrations' outcomes.")
+    "same target; its difference is that of the two calibrations' outcomes. The LIGGGHTS "
+    "triaxial row is that same soil in the test the target was measured with (a periodic "
+    "cell, the YADE triaxial's specimen size, stresses and rates): where it lies below the "
+    "target, the bin's soil matches the target as a shear box reads it, not as a triaxial "
+    "test does, and the passes run the weaker soil (docs/physics.md, \"The bin's soil in a "
+    "triaxial cell\").")
 
 
 # how each engine's calibration test reads a specimen's strength (calibration.shear_box)
@@ -215,6 +220,15 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
          **_estimate(calibration, "yade", "converged")},
         {"source": "LIGGGHTS shear box (hysteresis soil)",
          **_estimate(calibration, "liggghts", "liggghts_converged")},
+        {"source": "LIGGGHTS triaxial (check)",
+         **{key: calibration["liggghts_triaxial"][key] for key in (
+             "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg")},
+         "note": "the bin's soil as its box calibrated it, in a periodic triaxial cell: fit "
+                 "through {} specimens' peak sigma1 (moving means over {:.0%} of the records), "
+                 "porosity {:.3f}-{:.3f} consolidated, {} of them still rising at the end".format(
+                     calibration["liggghts_triaxial"]["specimens"], STRENGTH_WINDOW["liggghts"],
+                     *calibration["liggghts_triaxial"]["porosity_consolidated"],
+                     calibration["liggghts_triaxial"]["peaks_at_end"])},
         {"source": "YADE shear box (check)", "cohesion_pa": calibration["shear_box_cohesion_pa"],
          "cohesion_ci95_pa": calibration["shear_box_cohesion_ci95_pa"],
          "friction_angle_deg": calibration["shear_box_friction_angle_deg"],

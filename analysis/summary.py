@@ -35,15 +35,18 @@ def calibration_cost(provenance: dict) -> dict:
 AGREEMENT_DEG, AGREEMENT_FRACTION = 2.0, 0.20
 
 
-def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict) -> list[dict]:
+def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict,
+                           liggghts_triaxial: dict) -> list[dict]:
     """How far the other virtual tests lie from the YADE triaxial one: the YADE shear box on
     the same material (plane strain with the failure plane imposed, against the triaxial's
-    axisymmetric loading) and the LIGGGHTS box on the bin's soil (calibrated separately to
-    the same target); agreed means within AGREEMENT_DEG and AGREEMENT_FRACTION of c. Each
+    axisymmetric loading), the LIGGGHTS box on the bin's soil (calibrated separately to
+    the same target) and that soil in the triaxial cell (the same test as YADE's, on the
+    other soil); agreed means within AGREEMENT_DEG and AGREEMENT_FRACTION of c. Each
     difference carries the 95 % half-width of two independent fits' (their half-widths added
     in quadrature; c's taken as a fraction of the triaxial c)."""
     rows = []
-    for name, other in (("yade_shear_box", yade_box), ("liggghts_shear_box", liggghts)):
+    for name, other in (("yade_shear_box", yade_box), ("liggghts_shear_box", liggghts),
+                        ("liggghts_triaxial", liggghts_triaxial)):
         dphi = other["friction_angle_deg"] - yade["friction_angle_deg"]
         reference = max(abs(yade["cohesion_pa"]), 1e-9)
         dc = (other["cohesion_pa"] - yade["cohesion_pa"]) / reference
@@ -69,6 +72,7 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
     material = read_json(inputs["yade_material"])
     liggghts = read_json(inputs["liggghts_material"])
     shear = read_json(inputs["shear_fit"])
+    liggghts_triaxial = read_json(inputs["liggghts_triaxial_fit"])
     provenance = {stage: read_json(path) for stage, path in prefixed(inputs, PROVENANCE).items()}
     size_study = inputs.get("size_study_summary")
     return {
@@ -114,7 +118,12 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "shear_box_friction_angle_ci95_deg": shear["friction_angle_ci95_deg"],
             # its spheres' own shear across the plane, the frames' edges' part taken out
             "shear_box_across_plane": shear["across_plane"],
-            "test_agreement": virtual_test_agreement(material, liggghts, shear),
+            # the bin's soil in the triaxial cell, the test the target was measured with:
+            # a check, not part of the calibration
+            "liggghts_triaxial": {key: liggghts_triaxial[key] for key in (
+                "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg",
+                "specimens", "porosity_consolidated", "peaks_at_end")},
+            "test_agreement": virtual_test_agreement(material, liggghts, shear, liggghts_triaxial),
             # the shared calibration folders (results/calibrations/<engine>/<key>/) used
             "calibration_keys": {engine: os.path.basename(os.path.dirname(inputs[f"{engine}_material"]))
                                  for engine in ("yade", "liggghts")},

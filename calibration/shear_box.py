@@ -258,7 +258,8 @@ NO_PEAK_END = 0.1
 STRENGTH_WINDOW = {"yade": 0.0, "liggghts": NO_PEAK_SMOOTHING}
 
 
-def _moving_mean(values, fraction: float):
+def moving_mean(values, fraction: float):
+    """A centred moving mean over ``fraction`` of the records (at least one)."""
     return values.rolling(max(1, round(fraction * len(values))), center=True,
                           min_periods=1).mean()
 
@@ -270,7 +271,7 @@ def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float,
     ``peak_at_end``: the smoothed curve has no peak before the test's limit displacement,
     so the largest stress is the one at the limit: failure read at a stated displacement,
     the usual rule when a test shows no peak."""
-    read = _moving_mean(curve[[c for c in ("tau_pa", "normal_stress_pa", "edge_tau_pa")
+    read = moving_mean(curve[[c for c in ("tau_pa", "normal_stress_pa", "edge_tau_pa")
                                if c in curve]], window_fraction)
     peak = read.tau_pa.idxmax()
     displacement = curve.shear_displacement_m
@@ -279,7 +280,7 @@ def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float,
         "peak_tau_pa": float(read.tau_pa[peak]),
         "normal_stress_at_peak_pa": float(read.normal_stress_pa[peak]),
         "shear_displacement_at_peak_m": float(displacement[peak]),
-        "peak_at_end": bool(displacement[_moving_mean(curve.tau_pa, NO_PEAK_SMOOTHING).idxmax()]
+        "peak_at_end": bool(displacement[moving_mean(curve.tau_pa, NO_PEAK_SMOOTHING).idxmax()]
                               >= (1.0 - NO_PEAK_END) * float(displacement.max())),
         "max_normal_displacement_m": float(curve.normal_displacement_m.max()),
     }

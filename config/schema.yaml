@@ -396,6 +396,24 @@ properties:
       cohesion_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3}
       cohesion_scale_max: {type: number, minimum: 1, maximum: 1.0e+3, default: 100}
 
+  liggghts_triaxial:
+    description: >-
+      The bin's soil in a triaxial cell (calibration/liggghts_triaxial.py): the LIGGGHTS soil
+      its shear box calibrated, tested the way the target was measured, in a periodic cell
+      with the YADE triaxial's specimen size, confining pressures, strain rates and end
+      strain, compacted isotropically at liggghts_soil.compaction_stress_pa first. A check,
+      not part of the calibration: the report sets its c and phi beside the target's.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      specimens_per_stress:
+        description: Packing seeds at each confining pressure (from seed on), all in one Coulomb fit.
+        type: integer
+        minimum: 1
+        maximum: 12
+        default: 3
+
   size_study:
     description: >-
       Representative specimens (calibration/size_study.py): each of the virtual tests in

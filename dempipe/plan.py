@@ -204,6 +204,25 @@ class Plan:
                 "shear_box": sized(cfg["shear_box"], info), "triaxial": cfg["triaxial"],
                 "normal_stress": info["stress"]}
 
+    @functools.cached_property
+    def liggghts_triaxial_runs(self) -> dict[str, dict]:
+        """The bin's soil in the triaxial cell (the check of calibration/liggghts_triaxial.py):
+        every confining pressure at liggghts_triaxial.specimens_per_stress seeds."""
+        first = self.cfg["seed"]
+        seeds = range(first, first + self.cfg["liggghts_triaxial"]["specimens_per_stress"])
+        return {f"{name}/{run_name(seed=seed)}": {"stress": pressure, "seed": seed}
+                for name, pressure in self.pressures.items() for seed in seeds}
+
+    def liggghts_triaxial_setup(self, run: str) -> dict:
+        """What rendering one of them takes (``calibration.liggghts_triaxial``)."""
+        cfg = self.cfg
+        return {"particles": cfg["particles"], "contact": cfg["contact"],
+                "liggghts_soil": cfg["liggghts_soil"], "triaxial": cfg["triaxial"],
+                "fill": cfg["fill"], "pressure": self.liggghts_triaxial_runs[run]["stress"]}
+
+    def liggghts_triaxial_files(self, leaf: str) -> list[str]:
+        return [f"{self.out}/liggghts_triaxial/{name}/{leaf}" for name in self.liggghts_triaxial_runs]
+
     def bed_setup(self, bed: str) -> dict:
         """What filling and correcting a bed take (``soil_bin.bed``)."""
         config = self.beds[bed]["config"]
@@ -484,7 +503,8 @@ class Plan:
         # The bin and the calibration are independent: asking for both lets them run side by
         # side before the summary, which waits for the calibration's checkpoints.
         return [*self.bed_packings, *(self.material(e) for e in ENGINES), *self.meshes,
-                f"{self.out}/passes/draft.csv", *self.figures.values(),
+                f"{self.out}/passes/draft.csv", f"{self.out}/liggghts_triaxial/fit.json",
+                *self.figures.values(),
                 f"{self.out}/summary.json", f"{self.out}/report.html"]
 
     def provenance_records(self, fits: dict[str, list[str]]) -> dict[str, str]:
@@ -501,6 +521,8 @@ class Plan:
                     records[f"{engine} {test} {folder.name} {name}"] = str(folder / name / "provenance.json")
         for name in self.normal_stresses:
             records[f"yade shear box {name}"] = f"{self.out}/shear_box/{name}/provenance.json"
+        for name in self.liggghts_triaxial_runs:
+            records[f"liggghts triaxial check {name}"] = f"{self.out}/liggghts_triaxial/{name}/provenance.json"
         for name, replicate in self.passes:
             records[f"pass {name} {replicate}"] = f"{self.pass_dir(name, replicate)}/provenance.json"
         return records
@@ -518,6 +540,7 @@ class Plan:
                 "yade_material": self.material("yade"),
                 "liggghts_material": self.material("liggghts"),
                 "shear_fit": f"{self.out}/shear_box/fit.json",
+                "liggghts_triaxial_fit": f"{self.out}/liggghts_triaxial/fit.json",
                 **self.analysis_files(), **self._figure_inputs(), **self.size_study_outputs,
                 **{PROVENANCE + stage: path for stage, path in self.provenance_records(fits).items()}}
 
@@ -538,6 +561,7 @@ class Plan:
         return {
             "specimen": _alternatives(n for runs in self.specimen_info.values() for n in runs),
             "box_run": _alternatives(self.box_runs),
+            "triaxial_run": _alternatives(self.liggghts_triaxial_runs),
             "size_test": "|".join(TESTS),
             "particles": r"\d+",
             "iteration": r"\d+",

@@ -116,8 +116,8 @@ def test_virtual_tests_agree_within_two_degrees_and_a_fifth_of_c():
 
     triaxial = fit(7000.0, 32.0, 600.0, 2.0)
     rows = virtual_test_agreement(triaxial, fit(7900.0, 30.5, 800.0, 1.5),
-                                  fit(11960.0, 46.6, 2000.0, 8.0))
-    box, liggghts = rows
+                                  fit(11960.0, 46.6, 2000.0, 8.0), fit(2030.0, 16.3, 1200.0, 2.9))
+    box, liggghts, liggghts_triaxial = rows
     assert box["test"] == "yade_shear_box" and not box["agreed"]
     assert box["friction_angle_difference_deg"] == pytest.approx(14.6)
     assert box["cohesion_difference_fraction"] == pytest.approx(4960 / 7000)
@@ -125,4 +125,6 @@ def test_virtual_tests_agree_within_two_degrees_and_a_fifth_of_c():
     assert box["friction_angle_difference_ci95_deg"] == pytest.approx(68**0.5)
     assert liggghts["cohesion_difference_ci95_fraction"] == pytest.approx(1000 / 7000)
     assert liggghts["agreed"]
+    assert liggghts_triaxial["test"] == "liggghts_triaxial" and not liggghts_triaxial["agreed"]
+    assert liggghts_triaxial["friction_angle_difference_deg"] == pytest.approx(-15.7)
 

@@ -9,6 +9,8 @@ import pandas as pd
 import pytest
 
 from analysis.draft import read_force_series, write_pass_draft
+from calibration.liggghts_triaxial import read_curve as read_liggghts_curve
+from calibration.liggghts_triaxial import run_liggghts_triaxial, summarise_run
 from calibration.materials import initial_micro, yade_material
 from calibration.mohr import fit_envelope
 from calibration.shear_box import (STRENGTH_WINDOW, fit_shear, read_shear_curve,
@@ -320,6 +322,38 @@ def test_compacted_cohesive_soil_stands_as_a_column_the_same_soil_without_adhesi
     # without adhesion the same specimen slumps out of its footprint
     assert loose["height_after_m"] < 0.8 * loose["height_before_m"]
     assert loose["outside_fraction"] > 0.3
+
+
+def liggghts_triaxial(folder, config, adhesion_ratio, pressure):
+    """The quick LIGGGHTS soil the calibration starts from in the periodic triaxial cell."""
+    write_json(folder / "material.json", initial_micro(config["liggghts_soil"]))
+    soil = {**config["liggghts_soil"], "adhesion_stiffness_ratio": adhesion_ratio}
+    files = {"material": folder / "material.json", "deck": folder / "triaxial.in",
+             "curve": folder / "curve.txt", "provenance": folder / "provenance.json"}
+    run_liggghts_triaxial(files, {"prepare": folder / "prepare.log", "engine": folder / "run.log"},
+                          setup={"particles": config["particles"], "contact": config["contact"],
+                                 "liggghts_soil": soil, "triaxial": config["triaxial"],
+                                 "fill": config["fill"], "pressure": pressure},
+                          seed=config["seed"], time_limit_s=300)
+    return summarise_run(files["curve"], files["provenance"]), read_liggghts_curve(files["curve"])
+
+
+def test_liggghts_triaxial_cell_holds_sigma3_and_its_cohesive_soil_outlasts_its_twin(tmp_path, quick):
+    pressure = quick["triaxial"]["confining_pressures_pa"][0]
+    cohesive, curve = liggghts_triaxial(tmp_path / "cohesive", quick,
+                                        quick["liggghts_soil"]["adhesion_stiffness_ratio"], pressure)
+    loose, _ = liggghts_triaxial(tmp_path / "no_adhesion", quick, 1e-6, pressure)
+    print(f"sigma3 {curve.sigma3_pa.median():.0f} Pa (median), peak sigma1 "
+          f"{cohesive['peak_sigma1_pa']:.0f} Pa cohesive, {loose['peak_sigma1_pa']:.0f} Pa without "
+          f"adhesion; porosity {cohesive['porosity_consolidated']:.3f}")
+    # the servo holds the cell's sides at sigma3 while z is shortened to the end strain
+    assert curve.sigma3_pa.median() == pytest.approx(pressure, rel=0.05)
+    assert cohesive["max_axial_strain"] >= 0.98 * quick["triaxial"]["max_axial_strain"]
+    # a granular solid: compressed, it carries more than its confinement, and packs like one
+    assert cohesive["peak_sigma1_pa"] > 1.5 * pressure
+    assert 0.30 < cohesive["porosity_consolidated"] < 0.45
+    # the same compacted specimen without adhesion is weaker
+    assert cohesive["peak_sigma1_pa"] > 1.3 * loose["peak_sigma1_pa"]
 
 
 def test_liggghts_shear_box_gives_a_coulomb_strength(tmp_path, quick):

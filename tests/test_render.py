@@ -10,6 +10,7 @@ import shutil
 import numpy as np
 import pytest
 
+from calibration.liggghts_triaxial import liggghts_triaxial_context
 from calibration.materials import initial_micro, yade_material
 from calibration.shear_box import liggghts_shear_box_context, shear_box_context
 from calibration.triaxial import triaxial_context
@@ -48,6 +49,12 @@ def liggghts_shear_box_deck(config, stress=10000.0):
     return render("liggghts/shear_box.in.j2", liggghts_shear_box_context(
         config["seed"], config["particles"], config["contact"], soil(config), config["shear_box"],
         config["fill"], stress))
+
+
+def liggghts_triaxial_deck(config, pressure=10000.0):
+    return render("liggghts/triaxial.in.j2", liggghts_triaxial_context(
+        config["seed"], config["particles"], config["contact"], soil(config),
+        config["triaxial"], config["fill"], pressure))
 
 
 def material(config):
@@ -152,6 +159,27 @@ def test_liggghts_shear_box_deck_matches_golden(quick):
     check_golden("shear_box_quick.in", liggghts_shear_box_deck(quick))
 
 
+def test_liggghts_triaxial_deck_matches_golden(quick):
+    check_golden("triaxial_quick.in", liggghts_triaxial_deck(quick))
+
+
+@pytest.mark.parametrize("pressure", [10000.0, 40000.0])
+def test_liggghts_triaxial_cell_loads_to_the_end_strain_at_the_yade_cells_rate(quick, pressure):
+    context = liggghts_triaxial_context(quick["seed"], quick["particles"], quick["contact"],
+                                        soil(quick), quick["triaxial"], quick["fill"], pressure)
+    yade = triaxial_context(quick["seed"], quick["particles"], material(quick), quick["triaxial"],
+                            pressure)
+    assert context["strain_rate"] == pytest.approx(yade["strain_rate"])
+    # each segment shortens the cell by rate x segment time of its length then
+    left = (1.0 - context["strain_rate"] * context["segment_time"]) ** context["loading_segments"]
+    assert 1.0 - left == pytest.approx(quick["triaxial"]["max_axial_strain"], rel=0.01)
+    assert 1.0 - left >= quick["triaxial"]["max_axial_strain"]
+    # the stress is read where a segment ends, and only there is it current
+    assert context["record_every"] % context["segment_steps"] == 0
+    # compacted at the bed's stress unless the test's own is higher
+    assert context["compact"] == int(quick["liggghts_soil"]["compaction_stress_pa"] > pressure)
+
+
 def test_soil_model_carries_the_calibrated_soil_between_soil_spheres_only(quick):
     model = soil(quick)
     deck = pass_deck(quick)
@@ -217,7 +245,8 @@ def test_shear_lid_holds_its_force_while_the_specimen_lifts_it(quick, stress):
     assert abs(lagging[-1]) > 0.1
 
 
-@pytest.mark.parametrize("deck", [fill_deck, pass_deck, densify_deck, liggghts_shear_box_deck])
+@pytest.mark.parametrize("deck", [fill_deck, pass_deck, densify_deck, liggghts_shear_box_deck,
+                                  liggghts_triaxial_deck])
 def test_liggghts_decks_use_only_known_commands(quick, deck):
     for line in deck(quick).splitlines():
         if line.strip() and not line.startswith("#"):

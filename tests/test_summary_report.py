@@ -81,6 +81,11 @@ def run(tmp_path):
                                                              "cohesion_ci95_pa": 25011.0,
                                                              "friction_angle_ci95_deg": 80.2,
                                                              "edge_share_at_peak": [0.081, 0.127]}}),
+        # the bin's soil in the triaxial cell reads a weaker soil than its box
+        "liggghts_triaxial_fit": write(out / "liggghts_triaxial/fit.json", {
+            "cohesion_pa": 1720.0, "friction_angle_deg": 17.7, "cohesion_ci95_pa": 715.0,
+            "friction_angle_ci95_deg": 3.9, "specimens": 9, "porosity_consolidated": [0.359, 0.372],
+            "peaks_at_end": 0}),
         "drafts": write(out / "passes/draft.csv", pool_replicates(passes)),
     }
     write(out / "passes/passes.csv", passes)
@@ -99,6 +104,8 @@ def run(tmp_path):
         out / "p2.json", provenance("yade", 70.0))
     inputs[PROVENANCE + "pass rake_deg~10/speed_m_s~2/depth_m~0.14 seed~1"] = write(
         out / "p3.json", provenance("liggghts", 20.0))
+    inputs[PROVENANCE + "liggghts triaxial check sigma3_pa~1000/seed~1"] = write(
+        out / "p4.json", provenance("liggghts", 80.0))
     return out, inputs
 
 
@@ -116,7 +123,10 @@ def test_the_summary_gathers_and_derives(run):
         900 * 2**0.5 / 7000)
     assert calibration["shear_box_friction_angle_ci95_deg"] == 89.6
     assert not agreement["yade_shear_box"]["agreed"] and agreement["liggghts_shear_box"]["agreed"]
-    # two YADE runs' engine time added up; a pass is not calibration
+    assert agreement["liggghts_triaxial"]["friction_angle_difference_deg"] == pytest.approx(-14.8)
+    assert not agreement["liggghts_triaxial"]["agreed"]
+    assert calibration["liggghts_triaxial"]["porosity_consolidated"] == [0.359, 0.372]
+    # two YADE runs' engine time added up; neither a pass nor a check is calibration
     assert summary["calibration_cost"] == {"yade": {"runs": 2, "engine_time_s": 120.0}}
     assert summary["figures"] == {"fig13_draft_rake": "figures/fig13_draft_rake.png",
                                   "fig06_stress_strain": "figures/fig06_stress_strain.png"}
@@ -164,6 +174,11 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     row = page[page.index("YADE shear box, across its plane"):]
     row = row[:row.index("</tr>")]
     assert "14020" in row and "80.2" in row and "8%-13% of them" in row
+    # the bin's soil in the triaxial cell, with its intervals and how its specimens packed
+    row = page[page.index("LIGGGHTS triaxial (check)"):]
+    row = row[:row.index("</tr>")]
+    assert "1720" in row and "715" in row and "17.7" in row and "3.9" in row
+    assert "9 specimens" in row and "porosity 0.359-0.372" in row
     assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
     assert "about 14 specimens would narrow them to it" in page
     assert "Table 2: calibration history, liggghts" in page

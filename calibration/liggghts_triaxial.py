@@ -1,0 +1,157 @@
+"""The bin's soil in a triaxial cell (LIGGGHTS, templates/liggghts/triaxial.in.j2): the test
+the calibration targets were measured with, run on the LIGGGHTS soil that its shear box
+calibrated, as a check beside that calibration. The cell, its specimens, stresses and rates
+are the YADE triaxial's (config ``triaxial``); the specimen is compacted as the bed is."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from calibration.materials import read_micro
+from calibration.mohr import fit_envelope
+from calibration.shear_box import NO_PEAK_SMOOTHING, moving_mean
+from calibration.triaxial import summarise_curve
+from dempipe import contact
+from dempipe.atomic import read_json, read_print_table, write_csv, write_json
+from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks,
+                                soil_model_context, timestep)
+from dempipe.specimen_size import loading_rate
+from dempipe.stage import prepare_and_run, render_input
+
+CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma2_pa", "sigma3_pa", "deviator_pa",
+                 "volumetric_strain", "porosity")
+TEMPLATE = "liggghts/triaxial.in.j2"
+
+# The cloud fills the periodic cube at this solid fraction: insert/pack places every sphere
+# without overlap well below random loose packing.
+CLOUD_SOLID_FRACTION = 0.25
+# The deck's servo (templates/liggghts/triaxial.in.j2). A segment of 100 steps (9 ms at the
+# paper's step) is longer than a stress wave's crossing of a 600-sphere cell (about 5 ms at
+# 90 m/s). The stress error is turned into a strain by a modulus of the soil's plastic
+# (loading) branch, Ks / d: 4 MPa for the paper's soil. While isotropic, a fifth of that
+# strain per segment; while loading, PI gains of 0.3 and 0.1 held sigma3 within 1-3 % of its
+# target at 1, 4 and 10 kPa on the paper's soil (one-off runs; the proportional servo alone
+# let it rise 25-100 % above).
+SEGMENT_STEPS = 100
+ISOTROPIC_GAIN = 0.2
+PROPORTIONAL_GAIN, INTEGRAL_GAIN = 0.3, 0.1
+# a cell is consolidated when the three stresses lie within this mean relative error
+STRESS_TOLERANCE = 0.02
+MAX_ISOTROPIC_SEGMENTS = 4000
+# the fastest strain rates of the cell's sides (1/s): compaction, unloading, and while
+# loading the lateral sides at most this many times the axial rate
+COMPACTION_RATE_MAX, UNLOADING_RATE_MAX, LATERAL_RATE_FACTOR = 0.5, 0.05, 3.0
+
+
+def _cell_side(particles: dict, count: int) -> float:
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    solid = sum(n * 4.0 / 3.0 * math.pi * r**3
+                for n, r in zip(contact.class_counts(radii, count), radii))
+    return (solid / CLOUD_SOLID_FRACTION) ** (1.0 / 3.0)
+
+
+def liggghts_triaxial_context(seed: int, particles: dict, contact_cfg: dict, model: dict,
+                              triaxial: dict, fill: dict, sigma3: float) -> dict:
+    """Context of ``liggghts/triaxial.in.j2`` at one confining pressure."""
+    dt = timestep(particles, contact_cfg, fill)
+    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
+                                   particles["size_classes"])
+    d_mean = 2.0 * contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
+                                       particles["size_classes"])
+    rate = loading_rate(triaxial["strain_rate_1_s"], triaxial["rate_with_pressure"], sigma3,
+                        triaxial["confining_pressures_pa"])
+    segment_time = SEGMENT_STEPS * dt
+    # each segment shortens the cell by rate x segment_time of its length then
+    segments = math.ceil(math.log(1.0 - triaxial["max_axial_strain"])
+                         / math.log(1.0 - rate * segment_time))
+    return {
+        **soil_model_context(particles, contact_cfg, model, dt, wall_friction=0.0),
+        "cell_side": _cell_side(particles, triaxial["specimen_particles"]),
+        "particles": triaxial["specimen_particles"],
+        "class_radii": radii,
+        "mass_fraction": 1.0 / len(radii),
+        "density": particles["density_kg_m3"],
+        "seeds": liggghts_seeds(seed, len(radii) + 2),
+        "sigma3": sigma3,
+        # pressed as the bed is, unless the test's own stress is higher
+        "compact": int(model["compaction_stress_pa"] > sigma3),
+        "compaction_stress": model["compaction_stress_pa"],
+        "segment_steps": SEGMENT_STEPS,
+        "segment_time": segment_time,
+        "modulus": contact_cfg["shear_stiffness_n_m"] / d_mean,
+        "isotropic_gain": ISOTROPIC_GAIN,
+        "proportional_gain": PROPORTIONAL_GAIN,
+        "integral_gain": INTEGRAL_GAIN,
+        "stress_tolerance": STRESS_TOLERANCE,
+        "ke_threshold": settle_checks(fill, dt)["ke_threshold"],
+        "max_isotropic_segments": MAX_ISOTROPIC_SEGMENTS,
+        "compaction_rate_max": COMPACTION_RATE_MAX,
+        "unloading_rate_max": UNLOADING_RATE_MAX,
+        "lateral_rate_max": LATERAL_RATE_FACTOR * rate,
+        "strain_rate": rate,
+        "max_strain": triaxial["max_axial_strain"],
+        "loading_segments": segments,
+        # about 200 records, each at a segment's end, where the stress is evaluated
+        "record_every": SEGMENT_STEPS * max(1, segments // 200),
+        "curve_file": "curve.txt",
+    }
+
+
+def render_liggghts_triaxial(material_path, out, *, seed: int, particles: dict, contact: dict,
+                             liggghts_soil: dict, triaxial: dict, fill: dict,
+                             pressure: float) -> dict:
+    """The deck of one confining pressure on a LIGGGHTS calibration's soil."""
+    model = liggghts_material(contact, liggghts_soil, read_micro(material_path))
+    context = liggghts_triaxial_context(seed, particles, contact, model, triaxial, fill, pressure)
+    render_input(TEMPLATE, context, out)
+    return context
+
+
+def run_liggghts_triaxial(files: dict, logs: dict, *, setup: dict, seed: int,
+                          time_limit_s: float, launcher: str = "mpirun") -> dict:
+    """One LIGGGHTS triaxial test in one job: the deck rendered (kept), then LIGGGHTS.
+    ``files``: ``material`` in; ``deck``, ``curve``, ``provenance`` out. ``setup``:
+    ``particles``, ``contact``, ``liggghts_soil``, ``triaxial``, ``fill``, ``pressure``."""
+    return prepare_and_run(
+        logs["prepare"],
+        lambda: render_liggghts_triaxial(files["material"], files["deck"], seed=seed, **setup),
+        "liggghts", files["deck"], outputs={"curve_file": files["curve"]},
+        log_path=logs["engine"], provenance_path=files["provenance"], seed=seed,
+        time_limit_s=time_limit_s, launcher=launcher)
+
+
+def read_curve(path) -> pd.DataFrame:
+    return read_print_table(path, CURVE_COLUMNS, "LIGGGHTS triaxial curve")
+
+
+def summarise_run(curve_path, provenance_path) -> dict:
+    """One run's strength: its curve's stresses averaged over a tenth of its records (the
+    LIGGGHTS soil's stress swings from record to record as force chains form and fail, as in
+    its shear box: calibration.shear_box.STRENGTH_WINDOW), then read as the YADE triaxial's."""
+    curve = read_curve(curve_path)
+    stresses = ["sigma1_pa", "sigma2_pa", "sigma3_pa", "deviator_pa"]
+    curve[stresses] = moving_mean(curve[stresses], NO_PEAK_SMOOTHING)
+    provenance = read_json(provenance_path)
+    return {**summarise_curve(curve),
+            "confining_pressure_pa": provenance["parameters"]["sigma3"],
+            "seed": provenance["seed"],
+            "particles": provenance["particles"],
+            "porosity_consolidated": provenance["reported"]["porosity_consolidated"]}
+
+
+def tabulate_liggghts_triaxial(runs, table_path, fit_path) -> dict:
+    """``runs``: (curve, provenance) path pairs. The strength table, one row per run sorted by
+    confining pressure, and the Coulomb line through the peaks with its 95 % intervals."""
+    table = pd.DataFrame([summarise_run(c, p) for c, p in runs]).sort_values(
+        "confining_pressure_pa", ignore_index=True, kind="stable")
+    write_csv(table_path, table)
+    fit = {**fit_envelope(table.sigma3_pa, table.peak_sigma1_pa).as_dict(),
+           "specimens": len(table),
+           "porosity_consolidated": [float(table.porosity_consolidated.min()),
+                                     float(table.porosity_consolidated.max())],
+           "peaks_at_end": int(table.peak_at_end.sum())}
+    write_json(fit_path, fit)
+    return fit
