@@ -104,8 +104,9 @@ AGREEMENT_NOTE = (
     "triaxial row is that same soil in the test the target was measured with (a periodic "
     "cell, the YADE triaxial's specimen size, stresses and rates): where it lies below the "
     "target, the bin's soil matches the target as a shear box reads it, not as a triaxial "
-    "test does, and the passes run the weaker soil (docs/physics.md, \"The bin's soil in a "
-    "triaxial cell\").")
+    "test does, and the passes run the weaker soil (measured on the paper config's soil: "
+    "phi 14.4 +- 4.5 deg and c 75 +- 15 % below the YADE triaxial's; on Table 2's, phi "
+    "11.4 +- 2.0 deg below; docs/physics.md, \"The bin's soil in a triaxial cell\").")
 
 
 # how each engine's calibration test reads a specimen's strength (calibration.shear_box)
