@@ -136,6 +136,23 @@ def test_specimens_are_every_stress_at_every_seed(quick):
     assert plan.previous_fits("yade", 2) == [plan.iteration_dir("yade", n) + "/fit.json" for n in (0, 1)]
 
 
+def test_the_liggghts_triaxial_check_tests_the_calibrated_soil_and_changes_no_calibration(quick_raw):
+    base = plan_of(copy.deepcopy(quick_raw))
+    more = copy.deepcopy(quick_raw)
+    more["liggghts_triaxial"] = {"specimens_per_stress": 5}
+    more = plan_of(more)
+    pressures = quick_raw["triaxial"]["confining_pressures_pa"]
+    assert len(base.liggghts_triaxial_runs) == 3 * len(pressures)  # three seeds unless given
+    assert len(more.liggghts_triaxial_runs) == 5 * len(pressures)
+    assert sorted({r["stress"] for r in more.liggghts_triaxial_runs.values()}) == sorted(pressures)
+    # a check: more of it calibrates nothing anew, and it runs on the calibrated soil
+    assert all(more.calibration_key(e) == base.calibration_key(e) for e in ("yade", "liggghts"))
+    run = next(iter(base.liggghts_triaxial_runs))
+    assert base.liggghts_triaxial_setup(run)["triaxial"] == base.cfg["triaxial"]
+    assert f"results/x/liggghts_triaxial/{run}/provenance.json" in base.provenance_records(
+        {"yade": [], "liggghts": []}).values()
+
+
 def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
     assert Plan.from_config(validate_config(copy.deepcopy(quick_raw)), out="r").size_fits == []
     quick_raw["size_study"] = {"particle_factors": [0.5, 1, 2]}

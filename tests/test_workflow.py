@@ -237,8 +237,8 @@ def test_sweeping_the_tool_friction_reruns_only_the_passes_and_changes_the_draft
     text = plan.stdout + plan.stderr
     assert plan.returncode == 0, text[-3000:]
     assert re.search(r"^run_pass\s+8$", text, re.M)
-    for rule in ("run_triaxial", "run_liggghts_shear_box", "run_shear_box", "fill_bin",
-                 "densify_bin", "sweep_mesh"):
+    for rule in ("run_triaxial", "run_liggghts_shear_box", "run_shear_box",
+                 "run_liggghts_triaxial", "fill_bin", "densify_bin", "sweep_mesh"):
         assert not re.search(rf"^{rule}\s+\d+$", text, re.M), f"{rule} would rerun"
     # a study under another name on the same soil reuses the calibrations and starts at the bin
     other = tmp_path / "other_study.yaml"

@@ -52,6 +52,9 @@ set-resources:
   run_liggghts_shear_box:
     mpi_launcher: "srun"
     tasks: 1
+  run_liggghts_triaxial:
+    mpi_launcher: "srun"
+    tasks: 1
 
 # Each engine job renders its own input first. On SLURM a bed's fill and correction go as
 # one job, and a pass with its draft read-back; each figure is a job of its own (merging
