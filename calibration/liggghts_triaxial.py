@@ -45,9 +45,8 @@ MAX_ISOTROPIC_SEGMENTS = 4000
 COMPACTION_RATE_MAX, UNLOADING_RATE_MAX, LATERAL_RATE_FACTOR = 0.5, 0.05, 3.0
 
 
-def _cell_side(particles: dict, count: int) -> float:
-    radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
-                                   particles["size_classes"])
+def _cell_side(radii: list[float], count: int) -> float:
+    """The cube that ``count`` spheres of these classes fill at CLOUD_SOLID_FRACTION."""
     solid = sum(n * 4.0 / 3.0 * math.pi * r**3
                 for n, r in zip(contact.class_counts(radii, count), radii))
     return (solid / CLOUD_SOLID_FRACTION) ** (1.0 / 3.0)
@@ -69,7 +68,7 @@ def liggghts_triaxial_context(seed: int, particles: dict, contact_cfg: dict, mod
                          / math.log(1.0 - rate * segment_time))
     return {
         **soil_model_context(particles, contact_cfg, model, dt, wall_friction=0.0),
-        "cell_side": _cell_side(particles, triaxial["specimen_particles"]),
+        "cell_side": _cell_side(radii, triaxial["specimen_particles"]),
         "particles": triaxial["specimen_particles"],
         "class_radii": radii,
         "mass_fraction": 1.0 / len(radii),
