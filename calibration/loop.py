@@ -7,9 +7,10 @@ calibration resumes after a crash and reruns give the same sequence.
 
 Two micro-parameters are iterated: the inter-particle friction coefficient mu, which mostly
 sets phi, and one factor k scaling the model's cohesion, which mostly sets c. In YADE k scales
-both bond strengths (their ratio stays the config's); in LIGGGHTS it scales the SJKR cohesion
-energy density. Measured on the YADE model, c grows roughly as a power of k (k 7 -> 75 took
-c from 0.5 to 22 kPa), so the search works on
+both bond strengths (their ratio stays the config's); in LIGGGHTS it scales the hysteresis
+model's plasticity depth, to which a compacted contact's pull-off is proportional. Measured
+on the YADE model, c grows roughly as a power of k (k 7 -> 75 took c from 0.5 to 22 kPa), so
+the search works on
     x = (mu, ln k),   y = (phi [deg], asinh(c / c_ref)),   c_ref = c_scale / 10,
 where asinh is logarithmic for large c and still defined for the small negative cohesions a
 fit can return. It is Broyden's method on y(x) - y_target from a diagonal Jacobian (dphi/dmu

@@ -347,8 +347,8 @@ properties:
       The soil of the LIGGGHTS bin. LIGGGHTS-PUBLIC 3.8 has no bonded-particle model; the
       bin's spheres use hooke/hysteresis (Walton-Braun / Luding: plastic loading at
       contact.shear_stiffness_n_m, elastic unloading at contact.normal_stiffness_n_m, an
-      adhesive branch that holds tension) with CDT rolling friction (coefficient
-      contact.rolling_resistance). A contact pressed past its plastic range holds a fixed
+      adhesive branch that holds tension) with rolling resistance (rolling_model,
+      rolling_friction). A contact pressed past its plastic range holds a fixed
       pull-off force, proportional to the plasticity depth (dempipe/contact.py), so the bed
       and every specimen are compacted at compaction_stress_pa before use, as a soil bin is
       prepared. The calibration loop fits the friction and a factor on the plasticity depth
@@ -379,6 +379,24 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 1
+      rolling_model:
+        description: >-
+          Rolling resistance between soil spheres (LIGGGHTS rolling_friction). cdt: a torque
+          of rolling_friction x R* x Fn against any relative rotation, with no spring, so a
+          contact at rest holds no moment; in the triaxial cell it did not lift phi past
+          25 deg at rolling frictions up to 1.0. epsd (Ai et al. 2011): a rolling spring of
+          2.25 kn (rolling_friction R*)^2 whose moment is capped at rolling_friction R* Fn,
+          damped at 0.3 of critical; it holds moments, and the cohesionless cell read phi
+          33-37 deg at rolling frictions 0.6-1.0 (docs/physics.md).
+        enum: [cdt, epsd]
+        default: cdt
+      rolling_friction:
+        description: >-
+          coefficientRollingFriction between soil spheres (default contact.rolling_resistance,
+          the YADE material's rolling resistance).
+        type: number
+        minimum: 0
+        maximum: 2
       compaction_stress_pa:
         description: >-
           Vertical stress at which the bed (a plate on its surface) and every shear-box

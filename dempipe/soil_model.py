@@ -23,14 +23,16 @@ def liggghts_seeds(seed: int, count: int) -> list[int]:
 
 # the neighbour skin in smallest radii, of every deck but the passes (soil_bin.contexts)
 SKIN_RADII = 0.2
+# EPSD's rolling dashpot as a fraction of critical: Ai et al.'s (2011) value for the model
+EPSD_ROLLING_DAMPING = 0.3
 
 
 def soil_model_context(particles: dict, contact_cfg: dict, model: dict, timestep: float, *,
                        wall_friction: float, skin_radii: float = SKIN_RADII) -> dict:
     """Context of ``liggghts/soil_model.in.j2``, shared by the fill, the passes and the shear box.
 
-    ``model`` is the LIGGGHTS soil (``liggghts_material``): friction, rolling friction and the
-    hysteresis model's plasticity depth and adhesion, from the calibration. Kn is the elastic
+    ``model`` is the LIGGGHTS soil (``liggghts_material``): friction, rolling model and friction,
+    and the hysteresis model's plasticity depth and adhesion, from the calibration. Kn is the elastic
     stiffness and Ks the plastic one (dempipe/contact.py); the damping ratios are of Kn.
     """
     r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
@@ -44,7 +46,9 @@ def soil_model_context(particles: dict, contact_cfg: dict, model: dict, timestep
         "gamman": contact.liggghts_damping(contact_cfg["viscous_damping_normal"], kn, mass),
         "gammat": contact.liggghts_damping(contact_cfg["viscous_damping_shear"], ks, mass),
         "friction": model["friction"],
+        "rolling_model": model["rolling_model"],
         "rolling_friction": model["rolling_friction"],
+        **({"rolling_damping": EPSD_ROLLING_DAMPING} if model["rolling_model"] == "epsd" else {}),
         "wall_friction": wall_friction,
         "young": contact.young_for_hooke_stiffness(ks, r_mean, particles["density_kg_m3"]),
         "poisson": contact.POISSON,
@@ -89,7 +93,8 @@ def liggghts_material(contact_cfg: dict, liggghts_soil: dict, micro: dict) -> di
         "plasticity_depth": micro["strength_scale"] * liggghts_soil["plasticity_depth"],
         "adhesion_stiffness_ratio": liggghts_soil["adhesion_stiffness_ratio"],
         "compaction_stress_pa": liggghts_soil["compaction_stress_pa"],
-        "rolling_friction": contact_cfg["rolling_resistance"],
+        "rolling_model": liggghts_soil["rolling_model"],
+        "rolling_friction": liggghts_soil.get("rolling_friction", contact_cfg["rolling_resistance"]),
     }
 
 

@@ -325,6 +325,11 @@ def test_a_cad_tool_has_no_geometry_to_sweep(raw):
     ("liggghts_soil", {"plasticity_depth": 0},
      r"liggghts_soil\.plasticity_depth: value 0 is not allowed"),
     ("liggghts_soil", {"friction": 3.0}, r"liggghts_soil\.friction: value 3\.0 is not allowed"),
+    # the Debian binary's rolling models with hooke/hysteresis and tangential history
+    ("liggghts_soil", {"rolling_model": "epsd2"},
+     r"liggghts_soil\.rolling_model: value 'epsd2' is not allowed; allowed: one of 'cdt', 'epsd'"),
+    ("liggghts_soil", {"rolling_friction": -0.1},
+     r"liggghts_soil\.rolling_friction: value -0\.1 is not allowed"),
 ])
 def test_liggghts_soil_the_engine_would_refuse_fails_at_validation(raw, section, changes, message):
     raw[section].update(changes)

@@ -324,10 +324,11 @@ def test_compacted_cohesive_soil_stands_as_a_column_the_same_soil_without_adhesi
     assert loose["outside_fraction"] > 0.3
 
 
-def liggghts_triaxial(folder, config, adhesion_ratio, pressure):
-    """The quick LIGGGHTS soil the calibration starts from in the periodic triaxial cell."""
-    write_json(folder / "material.json", initial_micro(config["liggghts_soil"]))
-    soil = {**config["liggghts_soil"], "adhesion_stiffness_ratio": adhesion_ratio}
+def liggghts_triaxial(folder, config, adhesion_ratio, pressure, micro=None, **soil_changes):
+    """The quick LIGGGHTS soil the calibration starts from (or ``micro``) in the periodic
+    triaxial cell."""
+    write_json(folder / "material.json", micro or initial_micro(config["liggghts_soil"]))
+    soil = {**config["liggghts_soil"], "adhesion_stiffness_ratio": adhesion_ratio, **soil_changes}
     files = {"material": folder / "material.json", "deck": folder / "triaxial.in",
              "curve": folder / "curve.txt", "provenance": folder / "provenance.json"}
     run_liggghts_triaxial(files, {"prepare": folder / "prepare.log", "engine": folder / "run.log"},
@@ -354,6 +355,24 @@ def test_liggghts_triaxial_cell_holds_sigma3_and_its_cohesive_soil_outlasts_its_
     assert 0.30 < cohesive["porosity_consolidated"] < 0.45
     # the same compacted specimen without adhesion is weaker
     assert cohesive["peak_sigma1_pa"] > 1.3 * loose["peak_sigma1_pa"]
+
+
+def test_epsd_rolling_springs_make_the_soil_stronger_in_the_cell_than_cdt_torques(tmp_path, quick):
+    # A cohesionless soil at sliding friction 0.5 and rolling friction 0.6: CDT's torque has
+    # no spring, so a contact at rest holds no moment and the packing rolls much as without it
+    # (peak ratio 2.25-2.49, phi 23-25 deg, over three seeds at 10 kPa); EPSD's capped spring
+    # holds the moment (3.50-4.08, phi 34-37 deg; measured).
+    pressure = quick["triaxial"]["confining_pressures_pa"][0]
+    micro = {"friction": 0.5, "strength_scale": 1.0}
+    ratio = {}
+    for model in ("cdt", "epsd"):
+        run, _ = liggghts_triaxial(tmp_path / model, quick, 1e-6, pressure, micro,
+                                   rolling_model=model, rolling_friction=0.6)
+        ratio[model] = run["peak_sigma1_pa"] / run["sigma3_pa"]
+    print(f"peak sigma1 / sigma3: cdt {ratio['cdt']:.2f}, epsd {ratio['epsd']:.2f}")
+    # sin phi = (R - 1) / (R + 1): R 3 is phi 30 deg
+    assert ratio["epsd"] > 3.0
+    assert ratio["epsd"] > 1.3 * ratio["cdt"]
 
 
 def test_liggghts_shear_box_gives_a_coulomb_strength(tmp_path, quick):

@@ -193,6 +193,16 @@ def test_soil_model_carries_the_calibrated_soil_between_soil_spheres_only(quick)
     assert f"coefficientRollingFriction peratomtypepair 2 {model['rolling_friction']!r} 0.0 0.0 0.0" in deck
     assert f"coefficientFriction peratomtypepair 2 {model['friction']!r} 0.6 0.6 0.6" in deck
     assert f"coefficientFriction peratomtypepair 2 {model['friction']!r} 0.0 0.0 0.0" in liggghts_shear_box_deck(quick)
+    assert "coefficientRollingViscousDamping" not in deck
+
+
+def test_epsd_rolling_resistance_reaches_every_deck_with_its_own_friction_and_dashpot(quick):
+    config = {**quick, "liggghts_soil": {**quick["liggghts_soil"], "rolling_model": "epsd",
+                                         "rolling_friction": 0.8}}
+    for deck in (pass_deck(config), liggghts_shear_box_deck(config), liggghts_triaxial_deck(config)):
+        assert "tangential history rolling_friction epsd\n" in deck
+        assert "coefficientRollingFriction peratomtypepair 2 0.8 0.0 0.0 0.0" in deck
+        assert "coefficientRollingViscousDamping peratomtypepair 2 0.3 0.0 0.0 0.0" in deck
 
 
 def test_both_engines_shear_the_same_box(quick):
