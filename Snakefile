@@ -25,7 +25,7 @@ localrules:
     calibration_start,
     calibration_propose,
     triaxial_strength,
-    liggghts_shear_strength,
+    liggghts_strength,
     calibration_fit,
     calibration_result,
     shear_box_fit,

@@ -81,6 +81,9 @@ DRAFT_NOTE = ("Each pass's draft is the mean of -Fx while the tool's front lies 
               "t(0.975, n - 1) standard errors of the beds' drafts; with one, it comes from "
               "the force series' effective sample size.")
 BOUNDARY_WORDS = {"walls": "between walls", "periodic": "periodic cell"}
+# the LIGGGHTS calibration's test (liggghts_soil.calibration_test), as its row and its check name it
+LIGGGHTS_TEST_WORDS = {"shear_box": "shear box", "triaxial": "triaxial cell"}
+CHECK_WORDS = {"shear_box": "box", "triaxial": "cell (on seeds it did not use)"}
 AGREEMENT_NOTE = (
     f"Differences from the YADE triaxial test (agreed: within {AGREEMENT_DEG:g} deg and "
     f"{100 * AGREEMENT_FRACTION:g} % of c). The YADE "
@@ -219,14 +222,15 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
          "note": f"{calibration['target_source']}; converged means {calibration['converged_means']}"},
         {"source": f"YADE triaxial (bonded, {BOUNDARY_WORDS[calibration['yade_triaxial_boundary']]})",
          **_estimate(calibration, "yade", "converged")},
-        {"source": "LIGGGHTS shear box (hysteresis soil)",
+        {"source": f"LIGGGHTS {LIGGGHTS_TEST_WORDS[calibration['liggghts_test']]} (hysteresis soil)",
          **_estimate(calibration, "liggghts", "liggghts_converged")},
         {"source": "LIGGGHTS triaxial (check)",
          **{key: calibration["liggghts_triaxial"][key] for key in (
              "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg")},
-         "note": "the bin's soil as its box calibrated it, in a periodic triaxial cell: fit "
+         "note": "the bin's soil as its {} calibrated it, in a periodic triaxial cell: fit "
                  "through {} specimens' peak sigma1 (moving means over {:.0%} of the records), "
                  "porosity {:.3f}-{:.3f} consolidated, {} of them still rising at the end".format(
+                     CHECK_WORDS[calibration["liggghts_test"]],
                      calibration["liggghts_triaxial"]["specimens"], STRENGTH_WINDOW["liggghts"],
                      *calibration["liggghts_triaxial"]["porosity_consolidated"],
                      calibration["liggghts_triaxial"]["peaks_at_end"])},

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from collections.abc import Mapping
 
 import pandas as pd
@@ -19,12 +20,16 @@ def performance_entry(provenance: dict) -> dict:
     return {key: provenance[key] for key in keys}
 
 
+# the provenance stages of the calibrations' runs (dempipe.plan.calibration_stage), not the checks'
+CALIBRATION_RUN = re.compile(r"(yade triaxial|liggghts shear box|liggghts triaxial) iter\d+ ")
+
+
 def calibration_cost(provenance: dict) -> dict:
     """Per calibrating engine: its virtual-test runs and their engine time (one core each)."""
     cost = {}
     for stage, record in provenance.items():
         engine = stage.split()[0]
-        if stage.startswith(("yade triaxial", "liggghts shear box")):
+        if CALIBRATION_RUN.match(stage):
             entry = cost.setdefault(engine, {"runs": 0, "engine_time_s": 0.0})
             entry["runs"] += 1
             entry["engine_time_s"] += record["wall_time_s"]
@@ -39,14 +44,14 @@ def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict,
                            liggghts_triaxial: dict) -> list[dict]:
     """How far the other virtual tests lie from the YADE triaxial one: the YADE shear box on
     the same material (plane strain with the failure plane imposed, against the triaxial's
-    axisymmetric loading), the LIGGGHTS box on the bin's soil (calibrated separately to
-    the same target) and that soil in the triaxial cell (the same test as YADE's, on the
-    other soil); agreed means within AGREEMENT_DEG and AGREEMENT_FRACTION of c. Each
+    axisymmetric loading), the LIGGGHTS calibration on the bin's soil (its box or its cell,
+    ``liggghts["test"]``; calibrated separately to the same target) and that soil in the
+    triaxial cell's check (the same test as YADE's, on the other soil); agreed means within AGREEMENT_DEG and AGREEMENT_FRACTION of c. Each
     difference carries the 95 % half-width of two independent fits' (their half-widths added
     in quadrature; c's taken as a fraction of the triaxial c)."""
     rows = []
-    for name, other in (("yade_shear_box", yade_box), ("liggghts_shear_box", liggghts),
-                        ("liggghts_triaxial", liggghts_triaxial)):
+    for name, other in (("yade_shear_box", yade_box), (f"liggghts_{liggghts['test']}", liggghts),
+                        ("liggghts_triaxial_check", liggghts_triaxial)):
         dphi = other["friction_angle_deg"] - yade["friction_angle_deg"]
         reference = max(abs(yade["cohesion_pa"]), 1e-9)
         dc = (other["cohesion_pa"] - yade["cohesion_pa"]) / reference
@@ -108,6 +113,8 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "liggghts_friction_angle_ci95_deg": liggghts["friction_angle_ci95_deg"],
             "liggghts_interval_within_tolerance": liggghts["interval_within_tolerance"],
             "liggghts_specimens_for_tolerance": liggghts["specimens_for_tolerance"],
+            # the LIGGGHTS calibration's test: shear_box or triaxial (liggghts_soil.calibration_test)
+            "liggghts_test": liggghts["test"],
             "liggghts_iterations": liggghts["iterations"],
             "liggghts_converged": liggghts["converged"],
             "liggghts_soil": liggghts["liggghts"],

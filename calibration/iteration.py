@@ -2,8 +2,9 @@
 
 Folder ``results/calibrations/<engine>/<key>/iter{n}/`` holds everything of iteration n, so a calibration
 resumes from where it stopped and its history can be rebuilt from the files alone. One loop
-serves both engines; only the virtual test differs: YADE's triaxial tests (Mohr circles and
-their envelope) or LIGGGHTS's direct shear box (peak shear stress against normal stress).
+serves both engines; only the virtual test differs (``test``): triaxial tests, Mohr circles
+and their envelope (YADE's, or LIGGGHTS's cell), or LIGGGHTS's direct shear box (peak shear
+stress against normal stress).
 """
 
 from __future__ import annotations
@@ -21,8 +22,7 @@ from dempipe.atomic import read_json, write_csv, write_json, write_text
 from dempipe.naming import readable_number
 from dempipe.soil_model import liggghts_material
 
-# engine -> its virtual test, and the columns of a peak: (the stress applied, the peak)
-VIRTUAL_TESTS = {"yade": "triaxial", "liggghts": "shear_box"}
+# each kind of virtual test's columns of a peak: (the stress applied, the peak)
 PEAK_COLUMNS = {
     "triaxial": ("confining_pressure_pa", "peak_sigma1_pa"),
     "shear_box": ("applied_normal_stress_pa", "peak_tau_pa"),
@@ -38,10 +38,10 @@ def fit_strength(strength: pd.DataFrame, test: str):
     return fit_shear(strength)
 
 
-def fit_iteration(strength_path, micro_path, fit_path, *, engine: str, iteration: int,
-                  target: dict, settings: Settings) -> dict:
-    """Fit the Coulomb line to one iteration's peaks and judge it against the target."""
-    test = VIRTUAL_TESTS[engine]
+def fit_iteration(strength_path, micro_path, fit_path, *, engine: str, test: str,
+                  iteration: int, target: dict, settings: Settings) -> dict:
+    """Fit the Coulomb line to one iteration's peaks and judge it against the target;
+    ``test``: triaxial or shear_box."""
     strength = pd.read_csv(strength_path)
     fit = {
         "engine": engine,
@@ -87,9 +87,9 @@ def _parameter_columns(engine: str, micro: dict, sections: dict) -> dict:
     return {"plasticity_depth": model["liggghts"]["plasticity_depth"]}
 
 
-def history_table(fits: list[dict], engine: str, sections: dict) -> pd.DataFrame:
+def history_table(fits: list[dict], engine: str, test: str, sections: dict) -> pd.DataFrame:
     """The paper's Table 2 for this calibration: parameters and resulting c, phi per iteration."""
-    load, peak = PEAK_COLUMNS[VIRTUAL_TESTS[engine]]
+    load, peak = PEAK_COLUMNS[test]
     rows = []
     for fit in fits:
         micro = {"friction": fit["friction"], "strength_scale": fit["strength_scale"]}
@@ -136,20 +136,20 @@ def interval_words(inside: bool, needed: int | None, specimens: int) -> str:
             "beyond it")
 
 
-def write_history(fit_paths, history_csv, history_md, material_path, *, engine: str,
+def write_history(fit_paths, history_csv, history_md, material_path, *, engine: str, test: str,
                   target: dict, settings: Settings, sections: dict) -> dict:
     """History as CSV and Markdown, and the chosen material (best iteration) as JSON.
 
     ``sections``: the config sections the engine's model is built from (yade: particles,
     contact, bond; liggghts: contact, liggghts_soil)."""
     fits = [read_json(p) for p in fit_paths]
-    table = history_table(fits, engine, sections)
+    table = history_table(fits, engine, test, sections)
     write_csv(history_csv, table)
     chosen = best(fits, target, settings)
     inside = interval_within_tolerance(chosen, target, settings)
     needed = specimens_for_tolerance(chosen, target, settings)
     converged_means = tolerance_words(settings, target["cohesion_pa"])
-    write_text(history_md, f"# {engine} calibration history ({VIRTUAL_TESTS[engine]} test; "
+    write_text(history_md, f"# {engine} calibration history ({test} test; "
                            f"target: c = {target['cohesion_pa']:.4g} Pa, "
                            f"phi = {target['friction_angle_deg']:.4g} deg; {target['source']}; "
                            f"converged: {converged_means})\n\n"
@@ -166,7 +166,7 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
     micro = {"friction": chosen["friction"], "strength_scale": chosen["strength_scale"]}
     material = {
         "engine": engine,
-        "test": VIRTUAL_TESTS[engine],
+        "test": test,
         "converged": chosen["converged"],
         "iterations": len(fits),
         "chosen_iteration": chosen["iteration"],

@@ -1,7 +1,9 @@
 """The bin's soil in a triaxial cell (LIGGGHTS, templates/liggghts/triaxial.in.j2): the test
-the calibration targets were measured with, run on the LIGGGHTS soil that its shear box
-calibrated, as a check beside that calibration. The cell, its specimens, stresses and rates
-are the YADE triaxial's (config ``triaxial``); the specimen is compacted as the bed is."""
+the calibration targets were measured with. It is the LIGGGHTS loop's test when
+``liggghts_soil.calibration_test`` is ``triaxial``, and a check of the calibrated soil either
+way (on seeds the calibration did not use when it calibrated in the cell). The cell, its
+specimens, stresses and rates are the YADE triaxial's (config ``triaxial``); the specimen is
+compacted as the bed is."""
 
 from __future__ import annotations
 
@@ -15,6 +17,7 @@ from calibration.shear_box import NO_PEAK_SMOOTHING, moving_mean
 from calibration.triaxial import summarise_curve
 from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, write_csv, write_json
+from dempipe.plan import CALIBRATION_TEMPLATES
 from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks,
                                 soil_model_context, timestep)
 from dempipe.specimen_size import loading_rate
@@ -22,7 +25,7 @@ from dempipe.stage import prepare_and_run, render_input
 
 CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma2_pa", "sigma3_pa", "deviator_pa",
                  "volumetric_strain", "porosity")
-TEMPLATE = "liggghts/triaxial.in.j2"
+TEMPLATE = CALIBRATION_TEMPLATES["liggghts_triaxial"]
 
 # The cloud fills the periodic cube at this solid fraction: insert/pack places every sphere
 # without overlap well below random loose packing.
@@ -141,12 +144,20 @@ def summarise_run(curve_path, provenance_path) -> dict:
             "porosity_consolidated": provenance["reported"]["porosity_consolidated"]}
 
 
-def tabulate_liggghts_triaxial(runs, table_path, fit_path) -> dict:
+def tabulate_liggghts_cells(runs, table_path) -> pd.DataFrame:
     """``runs``: (curve, provenance) path pairs. The strength table, one row per run sorted by
-    confining pressure, and the Coulomb line through the peaks with its 95 % intervals."""
+    confining pressure: a calibration iteration's (calibration/iteration.py fits it) or the
+    check's."""
     table = pd.DataFrame([summarise_run(c, p) for c, p in runs]).sort_values(
         "confining_pressure_pa", ignore_index=True, kind="stable")
     write_csv(table_path, table)
+    return table
+
+
+def tabulate_liggghts_triaxial(runs, table_path, fit_path) -> dict:
+    """The check's strength table (``tabulate_liggghts_cells``) and the Coulomb line through
+    its peaks with its 95 % intervals."""
+    table = tabulate_liggghts_cells(runs, table_path)
     fit = {**fit_envelope(table.sigma3_pa, table.peak_sigma1_pa).as_dict(),
            "specimens": len(table),
            "porosity_consolidated": [float(table.porosity_consolidated.min()),

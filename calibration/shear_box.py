@@ -185,7 +185,7 @@ def box_meshes(context: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
 
 # LIGGGHTS inputs built on the shear box's specimen; the box is the one the calibration's key
 # hashes
-LIGGGHTS_SPECIMEN_TEMPLATES = {"shear_box": CALIBRATION_TEMPLATES["liggghts"],
+LIGGGHTS_SPECIMEN_TEMPLATES = {"shear_box": CALIBRATION_TEMPLATES["liggghts_shear_box"],
                                "column": "liggghts/column.in.j2"}
 
 

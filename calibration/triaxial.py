@@ -92,7 +92,7 @@ def render_triaxial(micro_path, out, *, seed: int, particles: dict, contact: dic
                     triaxial: dict, pressure: float) -> None:
     """Render the triaxial script of one confining pressure for an iteration's micro-parameters."""
     material = yade_material(particles, contact, bond, read_json(micro_path))
-    render_input(CALIBRATION_TEMPLATES["yade"], triaxial_context(seed, particles, material,
+    render_input(CALIBRATION_TEMPLATES["yade_triaxial"], triaxial_context(seed, particles, material,
                                                                  triaxial, pressure), out)
 
 

@@ -352,8 +352,7 @@ properties:
       pull-off force, proportional to the plasticity depth (dempipe/contact.py), so the bed
       and every specimen are compacted at compaction_stress_pa before use, as a soil bin is
       prepared. The calibration loop fits the friction and a factor on the plasticity depth
-      to the same target, with the LIGGGHTS direct shear box (the `shear_box` section's
-      specimen, stresses and speed).
+      to the same target, in the test calibration_test names.
     type: object
     additionalProperties: false
     required: [friction, plasticity_depth, adhesion_stiffness_ratio, compaction_stress_pa]
@@ -379,6 +378,16 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 1
+      calibration_test:
+        description: >-
+          The virtual test the LIGGGHTS loop calibrates with. shear_box: the direct shear box
+          (the `shear_box` section's specimen, stresses and speed). triaxial: the periodic
+          triaxial cell of calibration/liggghts_triaxial.py with the `triaxial` section's
+          specimen, confining pressures, rates and end strain, the test the targets were
+          measured with (the box reads the same soil 12-15 deg stronger, docs/physics.md);
+          the check in the cell then runs on seeds the calibration did not use.
+        enum: [shear_box, triaxial]
+        default: shear_box
       rolling_model:
         description: >-
           Rolling resistance between soil spheres (LIGGGHTS rolling_friction). cdt: a torque

@@ -210,6 +210,13 @@ def _cross_checks(config: dict) -> list[str]:
     if factors is not None and not ({1, 2} <= set(factors) and factors == sorted(set(factors))):
         problems.append(f"size_study.particle_factors: value {factors} is not allowed; allowed: "
                         "strictly increasing factors that include 1 and 2")
+    soil_test = config["liggghts_soil"]["calibration_test"]
+    for test in study.get("tests", ()):
+        if TESTS[test][0] == "liggghts" and test != f"liggghts_{soil_test}":
+            problems.append(f"size_study.tests: value {test!r} is not the LIGGGHTS calibration's "
+                            f"test (liggghts_soil.calibration_test = {soil_test!r}), whose "
+                            "iteration 0 the size study extends; allowed: yade_triaxial, "
+                            "yade_shear_box" + (", liggghts_shear_box" if soil_test == "shear_box" else ""))
     # a box smaller than the config's is run only by a size study of a shear-box test
     studies_a_box = any(TESTS[test][1] == "shear_box" for test in study.get("tests", ()))
     box_factors = factors if studies_a_box else None

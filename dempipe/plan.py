@@ -24,19 +24,21 @@ from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, referen
 from dempipe.virtual_tests import TESTS
 
 ENGINES = ("yade", "liggghts")
-# each engine's calibration test, and the file a finished specimen of it leaves
-CALIBRATION_TESTS = {"yade": "yade_triaxial", "liggghts": "liggghts_shear_box"}
+# the file a finished specimen of each virtual test leaves
 SPECIMEN_RESULT = {"yade_triaxial": "summary.json", "liggghts_shear_box": "shear.txt",
-                   "yade_shear_box": "shear.csv"}
-# What each engine's calibration depends on: two configs that agree on these (and on the
-# resolved target) share one calibration, made once under results/calibrations/.
+                   "liggghts_triaxial": "curve.txt", "yade_shear_box": "shear.csv"}
+# What each engine's calibration depends on besides its test's own section: two configs that
+# agree on these (and on the resolved target) share one calibration, made once under
+# results/calibrations/.
 CALIBRATION_SECTIONS = {
-    "yade": ("seed", "particles", "contact", "bond", "triaxial", "calibration"),
-    "liggghts": ("seed", "particles", "contact", "liggghts_soil", "shear_box", "fill", "calibration"),
+    "yade": ("seed", "particles", "contact", "bond", "calibration"),
+    "liggghts": ("seed", "particles", "contact", "liggghts_soil", "fill", "calibration"),
 }
-# the template of each engine's calibration test: its text, and that of every template it
-# includes, is part of the calibration's key, so a changed deck is calibrated anew
-CALIBRATION_TEMPLATES = {"yade": "yade/triaxial.py.j2", "liggghts": "liggghts/shear_box.in.j2"}
+# the template of each calibration test: its text, and that of every template it includes,
+# is part of the calibration's key, so a changed deck is calibrated anew
+CALIBRATION_TEMPLATES = {"yade_triaxial": "yade/triaxial.py.j2",
+                         "liggghts_shear_box": "liggghts/shear_box.in.j2",
+                         "liggghts_triaxial": "liggghts/triaxial.in.j2"}
 # calibration keys that steer the YADE loop alone: a change to one leaves the LIGGGHTS soil
 YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_min",
                   "bond_strength_scale_max")
@@ -44,7 +46,8 @@ YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_
 CHECK_ONLY_KEYS = ("max_inertial_number",)
 # choices left out of the key at their defaults: calibrations made before the choice existed
 # were made that way, and keep their keys
-KEY_NEUTRAL_DEFAULTS = {"converged_when": "estimate", "loading": "axisymmetric"}
+KEY_NEUTRAL_DEFAULTS = {"converged_when": "estimate", "loading": "axisymmetric",
+                        "calibration_test": "shear_box"}
 CALIBRATIONS = "results/calibrations"
 FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
                 "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",
@@ -92,9 +95,17 @@ def sized(section: dict, specimen: dict) -> dict:
     return {**section, "specimen_particles": specimen["particles"]}
 
 
+def calibration_test(config: dict, engine: str) -> str:
+    """The virtual test an engine calibrates with: YADE's bonded triaxial; the LIGGGHTS shear
+    box or triaxial cell (``liggghts_soil.calibration_test``)."""
+    if engine == "yade":
+        return "yade_triaxial"
+    return f"liggghts_{config['liggghts_soil']['calibration_test']}"
+
+
 def calibration_key(config: dict, engine: str, target: dict) -> str:
     """12 hex digits of the SHA-256 of what the engine's calibration depends on: its config
-    sections, its target and its test's templates."""
+    sections (its test's among them), its target and its test's templates."""
     def kept(section, values):
         if not isinstance(values, dict):
             return values
@@ -103,12 +114,19 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
         return {key: value for key, value in values.items()
                 if key not in left_out and KEY_NEUTRAL_DEFAULTS.get(key, ()) != value}
 
+    test = calibration_test(config, engine)
     basis = {section: kept(section, config[section])
-             for section in CALIBRATION_SECTIONS[engine] if section in config}
+             for section in (*CALIBRATION_SECTIONS[engine], TESTS[test][1]) if section in config}
     text = json.dumps({**basis, "target": target,
-                       "templates": templates_sha256(CALIBRATION_TEMPLATES[engine])},
+                       "templates": templates_sha256(CALIBRATION_TEMPLATES[test])},
                       sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+
+def calibration_stage(test: str) -> str:
+    """The provenance stage of a calibration test's runs: "yade triaxial", "liggghts shear
+    box" or "liggghts triaxial", then the iteration and the specimen."""
+    return test.replace("_", " ")
 
 
 def _alternatives(names) -> str:
@@ -130,6 +148,14 @@ class Plan:
 
     # ---- calibration: specimens of the virtual tests
     @functools.cached_property
+    def calibration_tests(self) -> dict[str, str]:
+        return {engine: calibration_test(self.cfg, engine) for engine in ENGINES}
+
+    def calibration_kind(self, engine: str) -> str:
+        """How an engine's calibration reads its peaks: ``triaxial`` or ``shear_box``."""
+        return TESTS[self.calibration_tests[engine]][1]
+
+    @functools.cached_property
     def pressures(self) -> dict[str, float]:
         return {run_name(sigma3_pa=p): p for p in self.cfg["triaxial"]["confining_pressures_pa"]}
 
@@ -140,7 +166,7 @@ class Plan:
     @functools.cached_property
     def specimens(self) -> dict[str, dict[str, dict]]:
         """Each engine's calibration specimens: every stress at each packing seed."""
-        return {engine: specimens(self.cfg, test) for engine, test in CALIBRATION_TESTS.items()}
+        return {engine: specimens(self.cfg, test) for engine, test in self.calibration_tests.items()}
 
     @functools.cached_property
     def first_specimen(self) -> dict[str, str]:
@@ -172,7 +198,7 @@ class Plan:
         return {engine: {name: info
                          for runs in (self.specimens[engine], *self.size_specimens[test].values())
                          for name, info in runs.items()}
-                for engine, test in CALIBRATION_TESTS.items()}
+                for engine, test in self.calibration_tests.items()}
 
     @functools.cached_property
     def box_runs(self) -> dict[str, dict]:
@@ -188,11 +214,16 @@ class Plan:
 
     def specimen_setup(self, engine: str, specimen: str) -> dict:
         """What rendering a calibration specimen takes, besides its seed and micro-parameters
-        (``calibration.triaxial.run_triaxial``, ``calibration.shear_box.run_liggghts_shear_box``)."""
+        (``calibration.triaxial.run_triaxial``, ``calibration.shear_box.run_liggghts_shear_box``,
+        ``calibration.liggghts_triaxial.run_liggghts_triaxial``)."""
         info, cfg = self.specimen_info[engine][specimen], self.cfg
         if engine == "yade":
             return {"particles": cfg["particles"], "contact": cfg["contact"], "bond": cfg["bond"],
                     "triaxial": sized(cfg["triaxial"], info), "pressure": info["stress"]}
+        if self.calibration_tests[engine] == "liggghts_triaxial":
+            return {"particles": cfg["particles"], "contact": cfg["contact"],
+                    "liggghts_soil": cfg["liggghts_soil"], "triaxial": sized(cfg["triaxial"], info),
+                    "fill": cfg["fill"], "pressure": info["stress"]}
         return {"particles": cfg["particles"], "contact": cfg["contact"],
                 "liggghts_soil": cfg["liggghts_soil"], "shear_box": sized(cfg["shear_box"], info),
                 "fill": cfg["fill"], "normal_stress": info["stress"]}
@@ -207,8 +238,11 @@ class Plan:
     @functools.cached_property
     def liggghts_triaxial_runs(self) -> dict[str, dict]:
         """The bin's soil in the triaxial cell (the check of calibration/liggghts_triaxial.py):
-        every confining pressure at liggghts_triaxial.specimens_per_stress seeds."""
+        every confining pressure at liggghts_triaxial.specimens_per_stress seeds; on a soil
+        calibrated in the cell, seeds its calibration did not use."""
         first = self.cfg["seed"]
+        if self.calibration_tests["liggghts"] == "liggghts_triaxial":
+            first += self.cfg["calibration"]["specimens_per_stress"]
         seeds = range(first, first + self.cfg["liggghts_triaxial"]["specimens_per_stress"])
         return {f"{name}/{run_name(seed=seed)}": {"stress": pressure, "seed": seed}
                 for name, pressure in self.pressures.items() for seed in seeds}
@@ -278,6 +312,7 @@ class Plan:
         """(stress, result file) of every specimen of one test and size in the size study."""
         folder = {"yade_triaxial": self.iteration_dir("yade", 0),
                   "liggghts_shear_box": self.iteration_dir("liggghts", 0),
+                  "liggghts_triaxial": self.iteration_dir("liggghts", 0),
                   "yade_shear_box": f"{self.out}/shear_box/start"}[test]
         return [(info["stress"], f"{folder}/{name}/{SPECIMEN_RESULT[test]}")
                 for name, info in self.size_specimens[test][int(particles)].items()]
@@ -514,11 +549,11 @@ class Plan:
         for bed in self.beds:
             records[f"fill_bin {bed}"] = f"{self.bed_dir(bed, 'fill')}/provenance.json"
             records[f"densify_bin {bed}"] = f"{self.bed_dir(bed)}/provenance.json"
-        for engine, test in (("yade", "triaxial"), ("liggghts", "shear box")):
+        for engine, test in self.calibration_tests.items():
             for fit in fits[engine]:
                 folder = Path(fit).parent
                 for name in self.specimens[engine]:
-                    records[f"{engine} {test} {folder.name} {name}"] = str(folder / name / "provenance.json")
+                    records[f"{calibration_stage(test)} {folder.name} {name}"] = str(folder / name / "provenance.json")
         for name in self.normal_stresses:
             records[f"yade shear box {name}"] = f"{self.out}/shear_box/{name}/provenance.json"
         for name in self.liggghts_triaxial_runs:

@@ -327,6 +327,8 @@ def _execute(cmd, cwd, watcher, time_limit_s) -> tuple[int | None, float, float]
         _kill(proc)
         raise
     reader.join(timeout=10)
+    if not reader.is_alive():  # a grandchild may still hold the pipe open; then leave it be
+        proc.stdout.close()
     sampler.join(timeout=1)
     return returncode, time.monotonic() - start, peak[0]
 

@@ -6,4 +6,5 @@ TESTS = {
     "yade_triaxial": ("yade", "triaxial", "confining_pressures_pa", "sigma3_pa"),
     "yade_shear_box": ("yade", "shear_box", "normal_stresses_pa", "sigma_n_pa"),
     "liggghts_shear_box": ("liggghts", "shear_box", "normal_stresses_pa", "sigma_n_pa"),
+    "liggghts_triaxial": ("liggghts", "triaxial", "confining_pressures_pa", "sigma3_pa"),
 }

@@ -337,6 +337,16 @@ def test_liggghts_soil_the_engine_would_refuse_fails_at_validation(raw, section,
         validate_config(raw)
 
 
+def test_a_size_study_of_the_liggghts_box_needs_the_box_calibration(raw):
+    raw["liggghts_soil"]["calibration_test"] = "triaxial"
+    raw["size_study"] = {"particle_factors": [1, 2], "tests": ["yade_triaxial", "liggghts_shear_box"]}
+    with pytest.raises(ConfigError, match=r"size_study\.tests: value 'liggghts_shear_box' is not the "
+                                          r"LIGGGHTS calibration's test \(liggghts_soil\.calibration_test = 'triaxial'\)"):
+        validate_config(raw)
+    raw["size_study"]["tests"] = ["yade_triaxial"]
+    validate_config(raw)
+
+
 def test_the_config_reference_in_docs_is_current():
     from dempipe.config_reference import reference
     from dempipe.config import load_schema

@@ -115,7 +115,8 @@ def test_virtual_tests_agree_within_two_degrees_and_a_fifth_of_c():
                 "friction_angle_ci95_deg": phi_ci}
 
     triaxial = fit(7000.0, 32.0, 600.0, 2.0)
-    rows = virtual_test_agreement(triaxial, fit(7900.0, 30.5, 800.0, 1.5),
+    liggghts_box = {**fit(7900.0, 30.5, 800.0, 1.5), "test": "shear_box"}
+    rows = virtual_test_agreement(triaxial, liggghts_box,
                                   fit(11960.0, 46.6, 2000.0, 8.0), fit(2030.0, 16.3, 1200.0, 2.9))
     box, liggghts, liggghts_triaxial = rows
     assert box["test"] == "yade_shear_box" and not box["agreed"]
@@ -124,7 +125,7 @@ def test_virtual_tests_agree_within_two_degrees_and_a_fifth_of_c():
     # independent fits: their half-widths add in quadrature
     assert box["friction_angle_difference_ci95_deg"] == pytest.approx(68**0.5)
     assert liggghts["cohesion_difference_ci95_fraction"] == pytest.approx(1000 / 7000)
-    assert liggghts["agreed"]
-    assert liggghts_triaxial["test"] == "liggghts_triaxial" and not liggghts_triaxial["agreed"]
+    assert liggghts["test"] == "liggghts_shear_box" and liggghts["agreed"]
+    assert liggghts_triaxial["test"] == "liggghts_triaxial_check" and not liggghts_triaxial["agreed"]
     assert liggghts_triaxial["friction_angle_difference_deg"] == pytest.approx(-15.7)
 

@@ -196,7 +196,8 @@ def test_history_and_material_files_from_synthetic_fits(tmp_path):
         fits.append(path)
     sections = {key: config[key] for key in ("particles", "contact", "bond")}
     material = write_history(fits, tmp_path / "h.csv", tmp_path / "h.md", tmp_path / "m.json",
-                             engine="yade", target=target, settings=settings, sections=sections)
+                             engine="yade", test="triaxial", target=target, settings=settings,
+                             sections=sections)
     assert material["chosen_iteration"] == 2 and material["converged"]
     assert material["pfc3d"]["bond"]["normal_strength_pa"] == pytest.approx(
         9.0 * config["bond"]["normal_strength_pa"])

@@ -153,6 +153,41 @@ def test_the_liggghts_triaxial_check_tests_the_calibrated_soil_and_changes_no_ca
         {"yade": [], "liggghts": []}).values()
 
 
+def test_a_liggghts_soil_calibrated_in_the_cell_runs_cells_keyed_by_the_triaxial_section(quick_raw):
+    box = plan_of(copy.deepcopy(quick_raw))
+    cell_raw = copy.deepcopy(quick_raw)
+    cell_raw["liggghts_soil"]["calibration_test"] = "triaxial"
+    cell = plan_of(cell_raw)
+    assert box.calibration_tests["liggghts"] == "liggghts_shear_box"
+    assert cell.calibration_tests == {"yade": "yade_triaxial", "liggghts": "liggghts_triaxial"}
+    assert cell.calibration_kind("liggghts") == "triaxial"
+    # the cell's specimens: the triaxial pressures at the calibration's seeds
+    pressures = quick_raw["triaxial"]["confining_pressures_pa"]
+    per_stress = quick_raw["calibration"]["specimens_per_stress"]
+    assert sorted({i["stress"] for i in cell.specimens["liggghts"].values()}) == sorted(pressures)
+    assert len(cell.specimens["liggghts"]) == per_stress * len(pressures)
+    name = next(iter(cell.specimens["liggghts"]))
+    assert name.startswith("sigma3_pa~")
+    setup = cell.specimen_setup("liggghts", name)
+    assert setup["triaxial"] == cell.cfg["triaxial"] and setup["pressure"] in pressures
+    # another calibration, keyed by the cell's section and no longer by the box's; YADE's is the same
+    assert cell.calibration_key("liggghts") != box.calibration_key("liggghts")
+    assert cell.calibration_key("yade") == box.calibration_key("yade")
+    for section, key, value, moves in (("shear_box", "shear_velocity_m_s", 0.01, False),
+                                       ("triaxial", "strain_rate_1_s", 0.01, True)):
+        changed = copy.deepcopy(cell_raw)
+        changed[section][key] = value
+        assert (plan_of(changed).calibration_key("liggghts") != cell.calibration_key("liggghts")) == moves
+    # the check then runs on seeds the calibration did not use
+    check_seeds = {r["seed"] for r in cell.liggghts_triaxial_runs.values()}
+    calibration_seeds = {i["seed"] for i in cell.specimens["liggghts"].values()}
+    assert check_seeds and not check_seeds & calibration_seeds
+    assert {r["seed"] for r in box.liggghts_triaxial_runs.values()} == calibration_seeds
+    # its runs' provenance is calibration, the check's is not
+    records = cell.provenance_records({"yade": [], "liggghts": [cell.iteration_dir("liggghts", 0) + "/fit.json"]})
+    assert f"liggghts triaxial iter0 {name}" in records
+
+
 def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
     assert Plan.from_config(validate_config(copy.deepcopy(quick_raw)), out="r").size_fits == []
     quick_raw["size_study"] = {"particle_factors": [0.5, 1, 2]}
@@ -274,6 +309,6 @@ def test_a_calibration_is_keyed_by_its_tests_templates(quick_raw, monkeypatch):
     base = plan_of(copy.deepcopy(quick_raw))
     keys = {engine: base.calibration_key(engine) for engine in ("yade", "liggghts")}
     # another deck for the LIGGGHTS test (the column shares the box's specimen, not its lid)
-    monkeypatch.setitem(CALIBRATION_TEMPLATES, "liggghts", "liggghts/column.in.j2")
+    monkeypatch.setitem(CALIBRATION_TEMPLATES, "liggghts_shear_box", "liggghts/column.in.j2")
     assert base.calibration_key("liggghts") != keys["liggghts"]
     assert base.calibration_key("yade") == keys["yade"]

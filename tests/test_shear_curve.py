@@ -51,7 +51,8 @@ def test_the_history_counts_the_specimens_without_a_peak(quick):
              for s, at_limit in ((1000, True), (1000, False), (4000, True))]
     fit = {"iteration": 0, "friction": 0.1, "strength_scale": 1.0, "peaks": peaks,
            "points": 3, "cohesion_pa": 1000.0, "friction_angle_deg": 45.0}
-    table = history_table([fit], "liggghts", {key: quick[key] for key in ("contact", "liggghts_soil")})
+    table = history_table([fit], "liggghts", "shear_box",
+                          {key: quick[key] for key in ("contact", "liggghts_soil")})
     assert table.peaks_at_end.tolist() == [2]
 
 

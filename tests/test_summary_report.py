@@ -123,8 +123,8 @@ def test_the_summary_gathers_and_derives(run):
         900 * 2**0.5 / 7000)
     assert calibration["shear_box_friction_angle_ci95_deg"] == 89.6
     assert not agreement["yade_shear_box"]["agreed"] and agreement["liggghts_shear_box"]["agreed"]
-    assert agreement["liggghts_triaxial"]["friction_angle_difference_deg"] == pytest.approx(-14.8)
-    assert not agreement["liggghts_triaxial"]["agreed"]
+    assert agreement["liggghts_triaxial_check"]["friction_angle_difference_deg"] == pytest.approx(-14.8)
+    assert not agreement["liggghts_triaxial_check"]["agreed"]
     assert calibration["liggghts_triaxial"]["porosity_consolidated"] == [0.359, 0.372]
     # two YADE runs' engine time added up; neither a pass nor a check is calibration
     assert summary["calibration_cost"] == {"yade": {"runs": 2, "engine_time_s": 120.0}}

@@ -51,7 +51,7 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     # a finished round's bookkeeping goes before the next engine run: it unlocks a round
     priority = job_priorities(text)
     engine_runs = priority["run_triaxial"] | priority["run_liggghts_shear_box"]
-    for rule in ("calibration_start", "triaxial_strength", "liggghts_shear_strength",
+    for rule in ("calibration_start", "triaxial_strength", "liggghts_strength",
                  "calibration_fit"):
         assert min(priority[rule]) > max(engine_runs), (rule, priority[rule], engine_runs)
     assert min(engine_runs) > max(priority["run_pass"] | priority["fill_bin"])
@@ -269,3 +269,40 @@ def test_sweeping_the_tool_friction_reruns_only_the_passes_and_changes_the_draft
     summary = json.loads((results / "summary.json").read_text())
     assert {p["tool_friction"] for p in summary["passes"]} == {0.6, 0.05}
     assert (results / summary["figures"]["fig15_draft_sweep"]).stat().st_size > 10_000
+
+
+# Where the quick soil meets the target in the triaxial cell (friction 0.45, plasticity depth
+# 0.7 x the quick box's, EPSD rolling friction 0.8, pressed at 40 kPa): three seeds at each
+# of 10 and 40 kPa read c = 6926 Pa, phi = 32.52 deg (measured).
+QUICK_CELL_SOIL = {"calibration_test": "triaxial", "friction": 0.45,
+                   "plasticity_depth": 0.017002999999999997, "rolling_model": "epsd",
+                   "rolling_friction": 0.8, "compaction_stress_pa": 40000}
+
+
+@pytest.mark.engine
+def test_the_liggghts_loop_calibrates_the_bins_soil_in_the_triaxial_cell(tmp_path):
+    from calibration.targets import resolve_target
+    from dempipe.config import validate_config
+    from dempipe.plan import Plan
+
+    raw = yaml.safe_load((ROOT / "config" / "quick.yaml").read_text())
+    raw["liggghts_soil"].update(QUICK_CELL_SOIL)
+    config = tmp_path / "quick_cell.yaml"
+    config.write_text(yaml.safe_dump(raw, sort_keys=False))
+    cfg = validate_config(raw)
+    plan = Plan.from_config(cfg, out="results/quick_cell",
+                            target=resolve_target(cfg["calibration"]["target"]))
+    result = snakemake("--cores", "2", "--configfile", str(config), "--directory", str(tmp_path),
+                       plan.material("liggghts"))
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert (tmp_path / "results" / "quick_cell" / "logs" / "run_liggghts_cell").is_dir()
+    material = json.loads((tmp_path / plan.material("liggghts")).read_text())
+    # the cell's peaks, Mohr circles and their envelope meet the target within its tolerance
+    assert material["test"] == "triaxial" and material["converged"]
+    assert material["specimens"] == 3 * len(cfg["triaxial"]["confining_pressures_pa"])
+    assert material["cohesion_pa"] == pytest.approx(7065, rel=0.10)
+    assert material["friction_angle_deg"] == pytest.approx(32, abs=1.0)
+    assert material["liggghts"]["rolling_model"] == "epsd"
+    decks = list((tmp_path / plan.iteration_dir("liggghts", 0)).rglob("triaxial.in"))
+    assert len(decks) == material["specimens"]
+    assert all("rolling_friction epsd\n" in deck.read_text() for deck in decks)

@@ -1,7 +1,7 @@
 # The calibration loop, one for both engines (wildcard engine: yade or liggghts). Iteration n
 # proposes micro-parameters, runs the engine's virtual test at each stress (parallel jobs),
 # fits the Coulomb line and decides whether to go on. YADE: triaxial tests on the bonded
-# packing; LIGGGHTS: direct shear box on the bin's hysteresis soil. Each stress is tested on
+# packing; LIGGGHTS: the direct shear box or the triaxial cell on the bin's hysteresis soil. Each stress is tested on
 # calibration.specimens_per_stress packings (seeds), all in one Coulomb fit.
 # The loop's rounds follow one another, so its jobs go first (priority 1): a round left
 # waiting behind the passes would leave its later rounds for the end of the run, on one core.
@@ -10,6 +10,7 @@
 # config/paper_table2.yaml).
 from calibration.iteration import fit_iteration, write_history, write_next_micro
 from calibration.materials import start_micro
+from calibration.liggghts_triaxial import run_liggghts_triaxial, tabulate_liggghts_cells
 from calibration.shear_box import run_liggghts_shear_box, tabulate_shear
 from calibration.triaxial import run_triaxial, tabulate_runs
 from dempipe.atomic import write_json
@@ -84,42 +85,84 @@ rule triaxial_strength:
         logged(log[0], rule, tabulate_runs, input, output.table)
 
 
-rule run_liggghts_shear_box:
-    input:
-        micro=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/micro.json",
-    output:
-        deck=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear_box.in",
-        context=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear_box.in.context.json",
-        meshes=multiext(f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/", "lower.stl", "upper.stl", "lid.stl"),
-        curve=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear.txt",
-        provenance=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/provenance.json",
-    params:
-        setup=lambda wildcards: PLAN.specimen_setup("liggghts", wildcards.specimen),
-        seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
-    priority: 1
-    log:
-        prepare=f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.prepare.log",
-        engine=f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
-    benchmark:
-        f"{OUT}/benchmarks/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.tsv"
-    resources:
-        runtime=RUNTIME_MIN,
-        mem_mb=1000,
-        mpi_launcher="mpirun",
-    run:
-        run_liggghts_shear_box({**input, **output}, {**log}, **params, time_limit_s=TIME_LIMIT_S, launcher=resources.mpi_launcher)
+# The LIGGGHTS loop runs one test, the box or the cell (liggghts_soil.calibration_test); its
+# rules are defined for that one only, so a specimen folder has one maker.
+if PLAN.calibration_tests["liggghts"] == "liggghts_shear_box":
+
+    rule run_liggghts_shear_box:
+        input:
+            micro=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/micro.json",
+        output:
+            deck=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear_box.in",
+            context=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear_box.in.context.json",
+            meshes=multiext(f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/", "lower.stl", "upper.stl", "lid.stl"),
+            curve=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/shear.txt",
+            provenance=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/provenance.json",
+        params:
+            setup=lambda wildcards: PLAN.specimen_setup("liggghts", wildcards.specimen),
+            seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
+        priority: 1
+        log:
+            prepare=f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.prepare.log",
+            engine=f"{OUT}/logs/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.log",
+        benchmark:
+            f"{OUT}/benchmarks/run_liggghts_shear_box/iter{{iteration}}/{{specimen}}.tsv"
+        resources:
+            runtime=RUNTIME_MIN,
+            mem_mb=1000,
+            mpi_launcher="mpirun",
+        run:
+            run_liggghts_shear_box({**input, **output}, {**log}, **params, time_limit_s=TIME_LIMIT_S, launcher=resources.mpi_launcher)
 
 
-rule liggghts_shear_strength:
-    input:
-        unpack(liggghts_shear_curves),
-    output:
-        table=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/strength.csv",
-    priority: 2
-    log:
-        f"{OUT}/logs/liggghts_shear_strength/iter{{iteration}}.log",
-    run:
-        logged(log[0], rule, tabulate_shear, [(PLAN.specimens["liggghts"][name]["stress"], input[name]) for name in PLAN.specimens["liggghts"]], output.table, engine="liggghts")
+    rule liggghts_strength:
+        input:
+            unpack(liggghts_shear_curves),
+        output:
+            table=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/strength.csv",
+        priority: 2
+        log:
+            f"{OUT}/logs/liggghts_strength/iter{{iteration}}.log",
+        run:
+            logged(log[0], rule, tabulate_shear, [(PLAN.specimens["liggghts"][name]["stress"], input[name]) for name in PLAN.specimens["liggghts"]], output.table, engine="liggghts")
+
+else:
+
+    rule run_liggghts_cell:
+        input:
+            micro=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/micro.json",
+        output:
+            deck=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/triaxial.in",
+            context=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/triaxial.in.context.json",
+            curve=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/curve.txt",
+            provenance=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/{{specimen}}/provenance.json",
+        params:
+            setup=lambda wildcards: PLAN.specimen_setup("liggghts", wildcards.specimen),
+            seed=lambda wildcards: PLAN.specimen_info["liggghts"][wildcards.specimen]["seed"],
+        priority: 1
+        log:
+            prepare=f"{OUT}/logs/run_liggghts_cell/iter{{iteration}}/{{specimen}}.prepare.log",
+            engine=f"{OUT}/logs/run_liggghts_cell/iter{{iteration}}/{{specimen}}.log",
+        benchmark:
+            f"{OUT}/benchmarks/run_liggghts_cell/iter{{iteration}}/{{specimen}}.tsv"
+        resources:
+            runtime=RUNTIME_MIN,
+            mem_mb=1000,
+            mpi_launcher="mpirun",
+        run:
+            run_liggghts_triaxial({"material": input.micro, **output}, {**log}, **params, time_limit_s=TIME_LIMIT_S, launcher=resources.mpi_launcher)
+
+    rule liggghts_strength:
+        input:
+            curves=lambda wildcards: list(PLAN.specimen_files("liggghts", wildcards.iteration, "curve.txt").values()),
+            provenance=lambda wildcards: list(PLAN.specimen_files("liggghts", wildcards.iteration, "provenance.json").values()),
+        output:
+            table=f"{PLAN.calibration_dir('liggghts')}/iter{{iteration}}/strength.csv",
+        priority: 2
+        log:
+            f"{OUT}/logs/liggghts_strength/iter{{iteration}}.log",
+        run:
+            logged(log[0], rule, tabulate_liggghts_cells, list(zip(input.curves, input.provenance)), output.table)
 
 
 checkpoint calibration_fit:
@@ -131,22 +174,14 @@ checkpoint calibration_fit:
     params:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
+        test=lambda wildcards: PLAN.calibration_kind(wildcards.engine),
     priority: 2
     log:
         f"{OUT}/logs/calibration_fit/{{engine}}/{{calibration_key}}/iter{{iteration}}.log",
     run:
-        logged(
-            log[0],
-            rule,
-            fit_iteration,
-            input.strength,
-            input.micro,
-            output.fit,
-            engine=wildcards.engine,
-            iteration=int(wildcards.iteration),
-            target=params.target,
-            settings=params.settings,
-        )
+        logged(log[0], rule, fit_iteration, input.strength, input.micro, output.fit,
+               engine=wildcards.engine, test=params.test, iteration=int(wildcards.iteration),
+               target=params.target, settings=params.settings)
 
 
 rule calibration_result:
@@ -160,20 +195,11 @@ rule calibration_result:
         target=TARGET,
         settings=lambda wildcards: SETTINGS[wildcards.engine],
         sections=lambda wildcards: PLAN.model_sections(wildcards.engine),
+        test=lambda wildcards: PLAN.calibration_kind(wildcards.engine),
     priority: 2
     log:
         f"{OUT}/logs/calibration_result/{{engine}}/{{calibration_key}}.log",
     run:
-        logged(
-            log[0],
-            rule,
-            write_history,
-            input,
-            output.history,
-            output.history_md,
-            output.material,
-            engine=wildcards.engine,
-            target=params.target,
-            settings=params.settings,
-            sections=params.sections,
-        )
+        logged(log[0], rule, write_history, input, output.history, output.history_md,
+               output.material, engine=wildcards.engine, test=params.test, target=params.target,
+               settings=params.settings, sections=params.sections)

@@ -52,6 +52,9 @@ set-resources:
   run_liggghts_shear_box:
     mpi_launcher: "srun"
     tasks: 1
+  run_liggghts_cell:
+    mpi_launcher: "srun"
+    tasks: 1
   run_liggghts_triaxial:
     mpi_launcher: "srun"
     tasks: 1
