@@ -83,7 +83,8 @@ DRAFT_NOTE = ("Each pass's draft is the mean of -Fx while the tool's front lies 
 BOUNDARY_WORDS = {"walls": "between walls", "periodic": "periodic cell"}
 # the LIGGGHTS calibration's test (liggghts_soil.calibration_test), as its row and its check name it
 LIGGGHTS_TEST_WORDS = {"shear_box": "shear box", "triaxial": "triaxial cell"}
-CHECK_WORDS = {"shear_box": "box", "triaxial": "cell (on seeds it did not use)"}
+CHECK_WORDS = {"shear_box": "the bin's soil as its box calibrated it, in a periodic triaxial cell",
+               "triaxial": "the bin's soil as its cell calibrated it, on seeds the calibration did not use"}
 AGREEMENT_NOTE = (
     f"Differences from the YADE triaxial test (agreed: within {AGREEMENT_DEG:g} deg and "
     f"{100 * AGREEMENT_FRACTION:g} % of c). The YADE "
@@ -113,16 +114,20 @@ AGREEMENT_NOTE = (
 
 
 # how each engine's calibration test reads a specimen's strength (calibration.shear_box)
+# how each calibration read its specimens' strengths: YADE's, and LIGGGHTS's by its test
 STRENGTH_READING = {
     "yade": "peak sigma1",
-    "liggghts": f"peaks of their shear curves' moving means over {STRENGTH_WINDOW['liggghts']:.0%}"
-                " of the records",
+    "liggghts_shear_box": "peaks of their shear curves' moving means over "
+                          f"{STRENGTH_WINDOW['liggghts']:.0%} of the records",
+    "liggghts_triaxial": "peak sigma1 of their curves' moving means over "
+                         f"{STRENGTH_WINDOW['liggghts']:.0%} of the records",
 }
 
 
 def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
     """One engine's calibrated c and phi with their 95 % intervals, and what they mean."""
     specimens = calibration["specimens_per_fit"][engine]
+    reading = STRENGTH_READING["yade" if engine == "yade" else f"liggghts_{calibration['liggghts_test']}"]
     interval = "the 95 % intervals " + interval_words(
         calibration[f"{engine}_interval_within_tolerance"],
         calibration[f"{engine}_specimens_for_tolerance"], specimens)
@@ -132,7 +137,7 @@ def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
         "friction_angle_deg": calibration[f"{engine}_friction_angle_deg"],
         "friction_angle_ci95_deg": calibration[f"{engine}_friction_angle_ci95_deg"],
         "note": ("converged" if calibration[converged_key] else "NOT converged: closest iteration")
-                + f"; fit through {specimens} specimens' {STRENGTH_READING[engine]}; {interval}",
+                + f"; fit through {specimens} specimens' {reading}; {interval}",
     }
 
 
@@ -227,8 +232,7 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
         {"source": "LIGGGHTS triaxial (check)",
          **{key: calibration["liggghts_triaxial"][key] for key in (
              "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg")},
-         "note": "the bin's soil as its {} calibrated it, in a periodic triaxial cell: fit "
-                 "through {} specimens' peak sigma1 (moving means over {:.0%} of the records), "
+         "note": "{}: fit through {} specimens' peak sigma1 (moving means over {:.0%} of the records), "
                  "porosity {:.3f}-{:.3f} consolidated, {} of them still rising at the end".format(
                      CHECK_WORDS[calibration["liggghts_test"]],
                      calibration["liggghts_triaxial"]["specimens"], STRENGTH_WINDOW["liggghts"],

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -137,8 +138,8 @@ def test_the_summary_gathers_and_derives(run):
     assert summary["engines"] == {"yade": "yade-synthetic", "liggghts": "liggghts-synthetic"}
 
 
-def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
-    out, inputs = run
+def report_page(out, inputs, tmp_path) -> str:
+    """The report of a run's synthetic files, its config line carrying a script tag."""
     summary = build_summary(inputs, config_name="quick", triaxial_boundary="periodic",
                             quasi_static=QUASI_STATIC, summary_dir=str(out))
     config = tmp_path / "quick.yaml"
@@ -152,8 +153,12 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
                                         "measured_summary")},
         **{key: path for key, path in inputs.items() if key.startswith(FIGURE)},
     }
-    page = build_report(report_inputs, captions={"fig13_draft_rake": "Draft against rake",
+    return build_report(report_inputs, captions={"fig13_draft_rake": "Draft against rake",
                                                  "fig06_stress_strain": "Stress & strain"})
+
+
+def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
+    page = report_page(*run, tmp_path)
     assert page.count("data:image/png;base64,") == 2
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in page and "<script>alert" not in page
     assert "Stress &amp; strain" in page
@@ -199,6 +204,19 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "inertial number 0.0086 (limit 0.01" in box and "above the 0.001" in box
     # its higher pressures load at the same rate, so at lower inertial numbers
     assert "same inertial number" not in triaxial
+
+
+def test_a_soil_calibrated_in_the_cell_is_named_by_its_test_in_the_report(run, tmp_path):
+    out, inputs = run
+    cell = {**json.loads(Path(inputs["liggghts_material"]).read_text()), "test": "triaxial"}
+    write(Path(inputs["liggghts_material"]), cell)
+    page = report_page(out, inputs, tmp_path)
+    assert "LIGGGHTS shear box (hysteresis soil)" not in page
+    row = page[page.index("LIGGGHTS triaxial cell (hysteresis soil)"):]
+    assert "peak sigma1 of their curves' moving means" in row[:row.index("</tr>")]
+    row = page[page.index("LIGGGHTS triaxial (check)"):]
+    assert "on seeds the calibration did not use" in row[:row.index("</tr>")]
+    assert "liggghts_triaxial_check" in page and "<td>liggghts_triaxial</td>" in page
 
 
 def test_the_loading_rate_says_when_higher_pressures_load_faster():
