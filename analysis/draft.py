@@ -15,7 +15,9 @@ autocorrelation r1, corrected for its small-sample bias (+ (1 + 3 r1) / n), give
 integrated autocorrelation time of an AR(1) process, tau = (1 + r1) / (1 - r1), the effective
 sample size n / tau, and the 95 % half-interval t(0.975, n/tau - 1) * s * sqrt(tau / n), with
 the sample variance corrected for the correlation (s^2 / (1 - tau / n)). A window with fewer
-than MIN_INDEPENDENT effective samples is an error, not a narrow interval. On synthetic AR(1)
+than MIN_INDEPENDENT effective samples gets no interval of its own (null), not a narrow one:
+its mean stands only among replicates, whose spread gives the condition's interval, and a
+condition on one bed with such a pass is an error. On synthetic AR(1)
 series this covers the true mean in 94.6 % of trials at rho = 0.9 and 300 samples (ten fixed
 batches covered 90 %), 94.2 % at rho = 0.97 and 1000 samples; with 5-7 independent samples,
 as a quick pass at 14 cm holds, about 90 %, because tau itself is then uncertain
@@ -83,9 +85,9 @@ def autocorrelation_time(values: np.ndarray) -> float:
     return max((1.0 + r1) / (1.0 - r1), 1.0)
 
 
-def _correlated_interval(values: np.ndarray) -> tuple[float, float, float]:
-    """Mean, 95 % half-interval and independent samples of a correlated series (see the
-    module docstring)."""
+def correlated_mean(values: np.ndarray) -> tuple[float, float | None, float]:
+    """Mean, 95 % half-interval (None below MIN_INDEPENDENT independent samples) and
+    independent samples of a correlated series (see the module docstring)."""
     values = np.asarray(values, float)
     n = values.size
     if n < 2 * MIN_INDEPENDENT:
@@ -94,19 +96,25 @@ def _correlated_interval(values: np.ndarray) -> tuple[float, float, float]:
     tau = autocorrelation_time(values)
     independent = n / tau
     if independent < MIN_INDEPENDENT:
-        raise DraftError(f"the steady window holds {n} samples but only {independent:.1f} "
-                         f"independent ones (autocorrelation time {tau:.1f} samples); at least "
-                         f"{MIN_INDEPENDENT} are needed for an interval (a longer bin gives a longer "
-                         "steady stretch; sampling faster does not help)")
+        return float(values.mean()), None, independent
     variance = values.var(ddof=1) / (1.0 - tau / n)
     half = t_975(independent - 1.0) * math.sqrt(variance * tau / n)
     return float(values.mean()), half, independent
 
 
+def too_few_independent(samples: int, independent: float) -> str:
+    return (f"the steady window holds {samples} samples but only {independent:.1f} independent "
+            f"ones (autocorrelation time {samples / independent:.1f} samples); at least "
+            f"{MIN_INDEPENDENT} are needed for an interval (a longer bin gives a longer steady "
+            "stretch, replicate beds an interval from their spread; sampling faster does not help)")
+
+
 def batch_means_ci95(values: np.ndarray) -> tuple[float, float]:
     """Mean and 95 % half-interval of a correlated series (effective sample size from the
     AR(1) autocorrelation time, see the module docstring)."""
-    mean, half, _ = _correlated_interval(values)
+    mean, half, independent = correlated_mean(values)
+    if half is None:
+        raise DraftError(too_few_independent(len(values), independent))
     return mean, half
 
 
@@ -114,7 +122,7 @@ def summarise_draft(series: pd.DataFrame, *, tool_length: float, rupture_distanc
                     bin_length: float) -> dict:
     window = series[steady_window(series, tool_length=tool_length,
                                   rupture_distance=rupture_distance, bin_length=bin_length)]
-    mean, ci, independent = _correlated_interval(window.draft_n)
+    mean, ci, independent = correlated_mean(window.draft_n)
     return {
         "draft_mean_n": mean,
         "draft_std_n": float(window.draft_n.std(ddof=1)),
@@ -138,13 +146,16 @@ def pool_replicates(passes: pd.DataFrame, swept=()) -> pd.DataFrame:
         n = len(group)
         means = group.draft_mean_n.to_numpy()
         spread = float(np.std(means, ddof=1)) if n > 1 else 0.0
-        ci = (t_975(n - 1) * spread / math.sqrt(n) if n > 1
-              else float(group.draft_ci95_n.iloc[0]))
+        ci = t_975(n - 1) * spread / math.sqrt(n) if n > 1 else group.draft_ci95_n.iloc[0]
+        if pd.isna(ci):
+            only = group.iloc[0]
+            raise DraftError(f"{dict(zip(columns, condition))} on one bed: "
+                             + too_few_independent(int(only.samples), float(only.independent_samples)))
         rows.append({
             **dict(zip(columns, condition)),
             "draft_mean_n": float(means.mean()),
             "draft_std_n": math.sqrt(float(np.mean(group.draft_std_n.to_numpy() ** 2)) + spread**2),
-            "draft_ci95_n": ci,
+            "draft_ci95_n": float(ci),
             "vertical_mean_n": float(group.vertical_mean_n.mean()),
             "side_mean_n": float(group.side_mean_n.mean()),
             "rupture_distance_m": float(group.rupture_distance_m.mean()),

@@ -123,6 +123,32 @@ def test_a_window_of_too_few_independent_samples_is_an_error_not_a_narrow_interv
     assert refused >= 90
 
 
+def test_a_pass_too_correlated_for_its_own_interval_keeps_its_mean_for_the_beds_spread():
+    # SYNTHETIC: the steady window of a slowly wandering draft (AR(1), rho = 0.995)
+    series = synthetic_series()
+    rng = np.random.default_rng(5)
+    series["draft_n"] += 300.0 * synthetic_ar1(0.995, len(series), rng, mean=0.0)
+    summary = summarise_draft(series, tool_length=0.25, rupture_distance=0.2, bin_length=2.0)
+    assert summary["draft_ci95_n"] is None and summary["independent_samples"] < 5
+    window = series[steady_window(series, tool_length=0.25, rupture_distance=0.2, bin_length=2.0)]
+    assert summary["draft_mean_n"] == pytest.approx(window.draft_n.mean())
+    # among three beds it stands by its mean; the condition's interval is their spread's
+    def row(seed, mean, ci):
+        return {"rake_deg": 10, "speed_m_s": 3.0, "depth_m": 0.14, "seed": seed,
+                "draft_mean_n": mean, "draft_std_n": 50.0, "draft_ci95_n": ci,
+                "vertical_mean_n": -10.0, "side_mean_n": 1.0, "samples": 200,
+                "independent_samples": 3.0, "rupture_distance_m": 0.2, "tool_width_m": 0.3,
+                "spheres_per_tool_width": 4.8}
+    pooled = pool_replicates(pd.DataFrame([row(1, 1000.0, None), row(2, 1100.0, 90.0),
+                                           row(3, 1300.0, 70.0)]))
+    spread = np.std([1000.0, 1100.0, 1300.0], ddof=1)
+    assert pooled.draft_ci95_n.iloc[0] == pytest.approx(4.303 * spread / np.sqrt(3), rel=1e-3)
+    # alone, it leaves its condition without an interval: an error that says why
+    with pytest.raises(DraftError, match=r"on one bed: the steady window holds 200 samples but "
+                                         r"only 3\.0 independent ones"):
+        pool_replicates(pd.DataFrame([row(1, 1000.0, None)]))
+
+
 def test_force_file_round_trip_and_bad_header(tmp_path):
     series = synthetic_series()
     good = tmp_path / "force.txt"
