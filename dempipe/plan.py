@@ -221,9 +221,7 @@ class Plan:
             return {"particles": cfg["particles"], "contact": cfg["contact"], "bond": cfg["bond"],
                     "triaxial": sized(cfg["triaxial"], info), "pressure": info["stress"]}
         if self.calibration_tests[engine] == "liggghts_triaxial":
-            return {"particles": cfg["particles"], "contact": cfg["contact"],
-                    "liggghts_soil": cfg["liggghts_soil"], "triaxial": sized(cfg["triaxial"], info),
-                    "fill": cfg["fill"], "pressure": info["stress"]}
+            return self._cell_setup(sized(cfg["triaxial"], info), info["stress"])
         return {"particles": cfg["particles"], "contact": cfg["contact"],
                 "liggghts_soil": cfg["liggghts_soil"], "shear_box": sized(cfg["shear_box"], info),
                 "fill": cfg["fill"], "normal_stress": info["stress"]}
@@ -249,10 +247,14 @@ class Plan:
 
     def liggghts_triaxial_setup(self, run: str) -> dict:
         """What rendering one of them takes (``calibration.liggghts_triaxial``)."""
+        return self._cell_setup(self.cfg["triaxial"], self.liggghts_triaxial_runs[run]["stress"])
+
+    def _cell_setup(self, triaxial: dict, pressure: float) -> dict:
+        """A LIGGGHTS cell's setup, the check's or a calibration specimen's."""
         cfg = self.cfg
         return {"particles": cfg["particles"], "contact": cfg["contact"],
-                "liggghts_soil": cfg["liggghts_soil"], "triaxial": cfg["triaxial"],
-                "fill": cfg["fill"], "pressure": self.liggghts_triaxial_runs[run]["stress"]}
+                "liggghts_soil": cfg["liggghts_soil"], "triaxial": triaxial, "fill": cfg["fill"],
+                "pressure": pressure}
 
     def liggghts_triaxial_files(self, leaf: str) -> list[str]:
         return [f"{self.out}/liggghts_triaxial/{name}/{leaf}" for name in self.liggghts_triaxial_runs]
