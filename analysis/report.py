@@ -113,7 +113,6 @@ AGREEMENT_NOTE = (
     "11.4 +- 2.0 deg below; docs/physics.md, \"The bin's soil in a triaxial cell\").")
 
 
-# how each engine's calibration test reads a specimen's strength (calibration.shear_box)
 # how each calibration read its specimens' strengths: YADE's, and LIGGGHTS's by its test
 STRENGTH_READING = {
     "yade": "peak sigma1",

@@ -10,7 +10,7 @@ from collections.abc import Mapping
 import pandas as pd
 
 from dempipe.atomic import read_json, write_json
-from dempipe.plan import FIGURE, PROVENANCE, prefixed
+from dempipe.plan import CALIBRATION_TEMPLATES, FIGURE, PROVENANCE, calibration_stage, prefixed
 from dempipe.sweep import GRID
 
 
@@ -20,8 +20,9 @@ def performance_entry(provenance: dict) -> dict:
     return {key: provenance[key] for key in keys}
 
 
-# the provenance stages of the calibrations' runs (dempipe.plan.calibration_stage), not the checks'
-CALIBRATION_RUN = re.compile(r"(yade triaxial|liggghts shear box|liggghts triaxial) iter\d+ ")
+# the provenance stages of the calibrations' runs, not the checks'
+CALIBRATION_RUN = re.compile("({}) iter\\d+ ".format(
+    "|".join(re.escape(calibration_stage(test)) for test in CALIBRATION_TEMPLATES)))
 
 
 def calibration_cost(provenance: dict) -> dict:
@@ -46,7 +47,8 @@ def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict,
     the same material (plane strain with the failure plane imposed, against the triaxial's
     axisymmetric loading), the LIGGGHTS calibration on the bin's soil (its box or its cell,
     ``liggghts["test"]``; calibrated separately to the same target) and that soil in the
-    triaxial cell's check (the same test as YADE's, on the other soil); agreed means within AGREEMENT_DEG and AGREEMENT_FRACTION of c. Each
+    triaxial cell's check (the same test as YADE's, on the other soil); agreed means within
+    AGREEMENT_DEG and AGREEMENT_FRACTION of c. Each
     difference carries the 95 % half-width of two independent fits' (their half-widths added
     in quadrature; c's taken as a fraction of the triaxial c)."""
     rows = []

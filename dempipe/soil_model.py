@@ -31,9 +31,10 @@ def soil_model_context(particles: dict, contact_cfg: dict, model: dict, timestep
                        wall_friction: float, skin_radii: float = SKIN_RADII) -> dict:
     """Context of ``liggghts/soil_model.in.j2``, shared by the fill, the passes and the shear box.
 
-    ``model`` is the LIGGGHTS soil (``liggghts_material``): friction, rolling model and friction,
-    and the hysteresis model's plasticity depth and adhesion, from the calibration. Kn is the elastic
-    stiffness and Ks the plastic one (dempipe/contact.py); the damping ratios are of Kn.
+    ``model`` is the LIGGGHTS soil (``liggghts_material``): friction, rolling model and
+    friction, and the hysteresis model's plasticity depth and adhesion, from the calibration. Kn
+    is the elastic stiffness and Ks the plastic one (dempipe/contact.py); the damping ratios are
+    of Kn.
     """
     r_mean = contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],
                                  particles["size_classes"])
