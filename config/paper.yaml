@@ -112,26 +112,26 @@ calibration:
   # box with six: +- 452 Pa, +- 2.63 deg.
   specimens_per_stress: 6
 
-liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
-  # The calibration starts here and scales the plasticity depth (and sets the friction)
-  # until the LIGGGHTS shear box gives the target's c and phi. At friction 0.0738, depth
-  # 0.01916 the box converged at 0.01 m/s (c = 6486 +- 452 Pa, phi = 32.62 +- 2.63 deg, 18
-  # specimens, each read from its curve's 10 % moving mean), and the same 18 boxes sheared
-  # at the quasi-static speeds above read c = 6352 +- 422 Pa, phi = 33.37 +- 2.40 deg
-  # (measured): this point is the loop's step from there, and at those speeds it converged
-  # here in round 0, c = 6793 +- 494 Pa, phi = 32.35 +- 2.89 deg (18 specimens, 3115 s of
-  # engine time; measured at 8278c08). The point before came from a
-  # three-specimen try on this box with the proportional lid (friction 0.001 -> 0.062 ->
-  # 0.074, depth x 1.16 -> x 1.065); on the 400-sphere box the loop had sent the friction to
-  # its lower bound (0.001, depth 0.018).
-  friction: 0.056670664585748536
+liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
+  # Calibrated in the target's own test, the periodic triaxial cell of the `triaxial` section
+  # (600 spheres, 1/4/10 kPa, six seeds a stress). The box soil this config calibrated
+  # before (CDT rolling, friction 0.0567: c = 6793 +- 494 Pa, phi = 32.35 +- 2.89 deg in its
+  # 1600-sphere box) read c = 1720 +- 715 Pa, phi = 17.7 +- 3.9 deg in this cell: CDT holds
+  # no rolling moment at rest (docs/physics.md, "Calibrating in the cell, measured").
+  calibration_test: triaxial
+  # EPSD holds rolling moments; at mu_r 0.7 and friction 0.45 the 18 cells read c = 7489 +-
+  # 1312 Pa, phi = 32.45 +- 3.54 deg, round 0 (one-off at e6499c0, 695 s of engine time).
+  rolling_model: epsd
+  rolling_friction: 0.7
+  friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
   plasticity_depth: 0.021293785021801615
   adhesion_stiffness_ratio: 1.0   # kc / Kn
-  # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
-  # stress and unloaded before use, the way a soil bin is compacted.
-  compaction_stress_pa: 20000
+  # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
+  # unloaded before use, the way a soil bin is compacted; 40 kPa is the stress at which this
+  # soil was measured above.
+  compaction_stress_pa: 40000
   max_iterations: 4
 
 tool:                             # parametric duck-foot sweep (meshes/sweep.py); or give cad: {file: ...}

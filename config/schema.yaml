@@ -408,8 +408,9 @@ properties:
         maximum: 2
       compaction_stress_pa:
         description: >-
-          Vertical stress at which the bed (a plate on its surface) and every shear-box
-          specimen (its lid) are compacted, then unloaded, before use.
+          Stress at which the bed (vertically, a plate on its surface), every shear-box
+          specimen (vertically, its lid) and every triaxial-cell specimen (isotropically,
+          its sides) are compacted, then unloaded, before use.
         type: number
         minimum: 100
         maximum: 1.0e+6
@@ -460,14 +461,14 @@ properties:
         items: {type: number, minimum: 0.1, maximum: 8}
       tests:
         description: >-
-          The virtual tests the study runs: yade_triaxial and liggghts_shear_box (each
-          engine's calibration test) and yade_shear_box (the YADE check). All three unless
-          given.
+          The virtual tests the study runs: yade_triaxial (the YADE calibration's test),
+          yade_shear_box (the YADE check) and the LIGGGHTS calibration's test
+          (liggghts_shear_box or liggghts_triaxial, as liggghts_soil.calibration_test). All
+          three unless given.
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [yade_triaxial, yade_shear_box, liggghts_shear_box]}
-        default: [yade_triaxial, yade_shear_box, liggghts_shear_box]
+        items: {enum: [yade_triaxial, yade_shear_box, liggghts_shear_box, liggghts_triaxial]}
 
   measurements:
     description: >-

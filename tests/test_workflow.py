@@ -29,18 +29,19 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     text = result.stdout + result.stderr
     assert "results/paper/summary.json" in text
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
-    # every stress on six specimens (packing seeds), in both engines, in the calibration
-    # store that every config on this soil shares
+    # every stress on six specimens (packing seeds), in both engines, both in the triaxial
+    # cell, in the calibration store that every config on this soil shares
     per_stress = paper["calibration"]["specimens_per_stress"]
-    assert per_stress == 6
+    assert per_stress == 6 and paper["liggghts_soil"]["calibration_test"] == "triaxial"
     yade, liggghts = (CALIBRATION.format(engine=e) for e in ("yade", "liggghts"))
     for seed in range(1, per_stress + 1):
         for pressure in paper["triaxial"]["confining_pressures_pa"]:
             assert re.search(f"{yade}/iter0/sigma3_pa~{pressure}/seed~{seed}/curve.csv", text)
-        for stress in paper["shear_box"]["normal_stresses_pa"]:
-            assert re.search(f"{liggghts}/iter0/sigma_n_pa~{stress}/seed~{seed}/shear.txt", text)
+            assert re.search(f"{liggghts}/iter0/sigma3_pa~{pressure}/seed~{seed}/curve.txt", text)
     runs = per_stress * len(paper["triaxial"]["confining_pressures_pa"])
     assert re.search(rf"^run_triaxial\s+{runs}$", text, re.M)
+    assert re.search(rf"^run_liggghts_cell\s+{runs}$", text, re.M)
+    assert "run_liggghts_shear_box" not in text
     # Figs. 12-14's grid (6 rake angles x 5 speeds at 20 cm) on three beds and Fig. 11's
     # validation pass on four
     assert re.search(r"^run_pass\s+94$", text, re.M) and re.search(r"^fill_bin\s+4$", text, re.M)
@@ -50,7 +51,7 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     assert "results/paper/report.html" in text
     # a finished round's bookkeeping goes before the next engine run: it unlocks a round
     priority = job_priorities(text)
-    engine_runs = priority["run_triaxial"] | priority["run_liggghts_shear_box"]
+    engine_runs = priority["run_triaxial"] | priority["run_liggghts_cell"]
     for rule in ("calibration_start", "triaxial_strength", "liggghts_strength",
                  "calibration_fit"):
         assert min(priority[rule]) > max(engine_runs), (rule, priority[rule], engine_runs)
