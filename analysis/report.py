@@ -102,15 +102,26 @@ AGREEMENT_NOTE = (
     "its 1600 spheres read phi 7.5 +- 4.2 deg lower, the plane-strain cell's within -0.06 "
     "+- 3.42 deg, nearer the triaxial's (8.9 +- 5.1 deg "
     "on an earlier soil; docs/physics.md, measured with yade_shear_box in "
-    "size_study.tests). "
-    "The LIGGGHTS box tests the bin's soil, another contact model calibrated to the "
-    "same target; its difference is that of the two calibrations' outcomes. The LIGGGHTS "
-    "triaxial row is that same soil in the test the target was measured with (a periodic "
-    "cell, the YADE triaxial's specimen size, stresses and rates): where it lies below the "
-    "target, the bin's soil matches the target as a shear box reads it, not as a triaxial "
-    "test does, and the passes run the weaker soil (measured on the paper config's soil: "
-    "phi 14.4 +- 4.5 deg and c 75 +- 15 % below the YADE triaxial's; on Table 2's, phi "
-    "11.4 +- 2.0 deg below; docs/physics.md, \"The bin's soil in a triaxial cell\").")
+    "size_study.tests). ")
+# what the LIGGGHTS rows of that table compare, by the LIGGGHTS calibration's test
+LIGGGHTS_AGREEMENT_NOTE = {
+    "shear_box": (
+        "The LIGGGHTS box tests the bin's soil, another contact model calibrated to the "
+        "same target; its difference is that of the two calibrations' outcomes. The LIGGGHTS "
+        "triaxial row is that same soil in the test the target was measured with (a periodic "
+        "cell, the YADE triaxial's specimen size, stresses and rates): where it lies below the "
+        "target, the bin's soil matches the target as a shear box reads it, not as a triaxial "
+        "test does, and the passes run the weaker soil (measured on the paper config's box "
+        "soil with CDT rolling friction: phi 14.4 +- 4.5 deg and c 75 +- 15 % below the YADE "
+        "triaxial's; on Table 2's, phi 11.4 +- 2.0 deg below; docs/physics.md, \"The bin's "
+        "soil in a triaxial cell\")."),
+    "triaxial": (
+        "The LIGGGHTS cell row is the bin's soil, another contact model, calibrated to the "
+        "same target in the test the target was measured with (a periodic cell, the YADE "
+        "triaxial's specimen size, stresses and rates); its difference is that of the two "
+        "calibrations' outcomes. Its check is the same soil on seeds the calibration did not "
+        "use: a second draw, whose difference is the calibration's own scatter."),
+}
 
 
 # how each calibration read its specimens' strengths: YADE's, and LIGGGHTS's by its test
@@ -276,7 +287,8 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
                  _table(pd.DataFrame(calibration["test_agreement"], columns=[
                      "test", "friction_angle_difference_deg", "friction_angle_difference_ci95_deg",
                      "cohesion_difference_fraction", "cohesion_difference_ci95_fraction", "agreed"])),
-                 _note(AGREEMENT_NOTE), _note(quasi_static_words(calibration["quasi_static"]))),
+                 _note(AGREEMENT_NOTE + LIGGGHTS_AGREEMENT_NOTE[calibration["liggghts_test"]]),
+                 _note(quasi_static_words(calibration["quasi_static"]))),
         _section("Figures", *figure_html),
         *([_size_study(summary["size_study"], size_study_table)] if size_study_table else []),
         _section("Table 1: soil moisture (paper's samples)", _table(moisture_table())),

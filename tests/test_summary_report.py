@@ -217,6 +217,9 @@ def test_a_soil_calibrated_in_the_cell_is_named_by_its_test_in_the_report(run, t
     row = page[page.index("LIGGGHTS triaxial (check)"):]
     assert "on seeds the calibration did not use" in row[:row.index("</tr>")]
     assert "liggghts_triaxial_check" in page and "<td>liggghts_triaxial</td>" in page
+    # and the note under the agreement table compares what this soil was calibrated in
+    assert "calibrated to the same target in the test the target was measured with" in page
+    assert "the passes run the weaker soil" not in page
 
 
 def test_the_loading_rate_says_when_higher_pressures_load_faster():
