@@ -11,6 +11,17 @@ variation:
     noise within a pass but not a bed's own bias, which is the same for both passes.
 Beside each effect is the smallest one the design could have detected (5 % two-sided test,
 80 % power): (t_0.975 + t_0.80) standard errors of the difference.
+
+Those pairwise effects use two passes per bed of the grid's many; ``blocked_anova`` asks the
+grid as a whole. At each depth it is the two-way analysis of variance of a randomized
+complete block design: every pass's draft = bed + rake + speed + rake x speed (each a
+category) + error, the beds the blocks. Its error is the scatter of the passes about that
+model, the bed-to-bed variation of each condition beyond the beds' common offsets: it holds
+every pass's own noise, however correlated its force series, without reading it from the
+series. Each factor gets its F-test and its marginal means (over the other factor and the
+beds) with their 95 % intervals, and a straight-line trend through those means with its
+interval and p-value (per degree of rake, per m/s of speed): one degree of freedom, so it
+finds a steady trend that the F-test over all the levels, spread over their five, may miss.
 """
 
 from __future__ import annotations
@@ -77,3 +88,99 @@ def significance_words(entries: list[dict], factor: str, unit: str) -> str:
                f"at {len(significant)} of {len(entries)} conditions")
     return (f"{factor}: {verdict}; the smallest effect this design could detect "
             f"(80 % power) is {smallest:.0f} N.")
+
+
+ANOVA_FACTORS = {"rake": "rake_deg", "speed": "speed_m_s"}
+
+
+def blocked_anova(passes: pd.DataFrame, swept=()) -> list[dict]:
+    """One entry per depth (and swept values) where a factor takes two or more values and two
+    or more beds ran every condition (see the module docstring); the beds that did not run
+    every condition there are left out, so the blocks are complete."""
+    held = ["depth_m", *swept]
+    return [entry for values, group in passes.groupby(held, sort=True)
+            if (entry := _anova(group, dict(zip(held, map(float, values))))) is not None]
+
+
+def _anova(passes: pd.DataFrame, at: dict) -> dict | None:
+    from scipy import stats  # deferred: the workflow imports this module in every job
+    factors = {name: column for name, column in ANOVA_FACTORS.items()
+               if passes[column].nunique() >= 2}
+    if not factors:
+        return None
+    conditions = passes.groupby(list(ANOVA_FACTORS.values())).seed.apply(frozenset)
+    complete = sorted(frozenset.intersection(*conditions))
+    beds, cells = len(complete), len(conditions)
+    crossed = math.prod(passes[column].nunique() for column in ANOVA_FACTORS.values())
+    reason = (f"{cells} conditions do not cross the {crossed} rake and speed pairs"
+              if cells != crossed else
+              f"{beds} bed(s) ran every condition; blocks need two" if beds < 2 else None)
+    if reason:
+        return {**at, "fitted": False, "reason": reason}
+    rows = passes[passes.seed.isin(complete)]
+    # the means of each condition, each bed and overall: the balanced design's estimates
+    condition_mean = rows.groupby(list(ANOVA_FACTORS.values())).draft_mean_n.transform("mean")
+    bed_mean = rows.groupby("seed").draft_mean_n.transform("mean")
+    grand = rows.draft_mean_n.mean()
+    residual = rows.draft_mean_n - condition_mean - bed_mean + grand
+    dof = (beds - 1) * (cells - 1)
+    mse = float((residual ** 2).sum()) / dof
+    t975 = stats.t.ppf(0.975, dof)
+    entry = {**at, "fitted": True, "passes": int(len(rows)), "beds": beds, "conditions": cells,
+             "residual_dof": dof, "residual_sd_n": math.sqrt(mse),
+             "model": "draft ~ bed + rake + speed + rake x speed"}
+    for name, column in factors.items():
+        means = rows.groupby(column).draft_mean_n.mean()
+        per_level = len(rows) / len(means)
+        levels, m = means.index.to_numpy(float), means.to_numpy()
+        df_num = len(means) - 1
+        f = float(per_level * ((m - grand) ** 2).sum() / df_num / mse)
+        centred = levels - levels.mean()
+        slope = float(centred @ m / (centred @ centred))
+        slope_se = math.sqrt(mse / per_level / (centred @ centred))
+        entry[name] = {"levels": levels.tolist(), "marginal_mean_n": m.tolist(),
+                       "marginal_ci95_n": float(t975 * math.sqrt(mse / per_level)),
+                       "f": f, "df_num": df_num, "df_denom": dof,
+                       "p_value": float(stats.f.sf(f, df_num, dof)),
+                       "trend_n_per_unit": slope, "trend_ci95_n_per_unit": float(t975 * slope_se),
+                       "trend_p_value": float(2 * stats.t.sf(abs(slope) / slope_se, dof))}
+    if len(factors) == 2:
+        marginal = {column: rows.groupby(column).draft_mean_n.transform("mean")
+                    for column in factors.values()}
+        interaction = condition_mean - sum(marginal.values()) + grand
+        df_num = cells - 1 - sum(entry[name]["df_num"] for name in factors)
+        if df_num > 0:
+            f = float((interaction ** 2).sum() / df_num / mse)
+            entry["interaction"] = {"f": f, "df_num": df_num, "df_denom": dof,
+                                    "p_value": float(stats.f.sf(f, df_num, dof))}
+    return entry
+
+
+ANOVA_UNITS = {"rake": "deg", "speed": "m/s"}
+
+
+def anova_words(entry: dict) -> str:
+    """What one blocked analysis says, in a sentence per factor."""
+    where = f"At {entry['depth_m']:g} m depth"
+    if not entry["fitted"]:
+        return f"{where} no blocked analysis of variance: {entry['reason']}."
+    words = [f"{where}, over the whole grid ({entry['passes']} passes, {entry['conditions']} "
+             f"conditions on {entry['beds']} beds as blocks; the passes scatter by "
+             f"{entry['residual_sd_n']:.0f} N about the model, {entry['residual_dof']} dof):"]
+    for name, unit in ANOVA_UNITS.items():
+        if name not in entry:
+            continue
+        f = entry[name]
+        verdict = "changes" if min(f["p_value"], f["trend_p_value"]) < 0.05 else "is not shown to change"
+        words.append(
+            f"{name} {verdict} the draft: its trend is {f['trend_n_per_unit']:+.3g} +- "
+            f"{f['trend_ci95_n_per_unit']:.3g} N per {unit} (p = {f['trend_p_value']:.2g}), "
+            f"F({f['df_num']}, {f['df_denom']}) = {f['f']:.2f} over its levels (p = "
+            f"{f['p_value']:.2g}); its mean draft goes from {f['marginal_mean_n'][0]:.0f} N at "
+            f"{f['levels'][0]:g} to {f['marginal_mean_n'][-1]:.0f} N at {f['levels'][-1]:g} "
+            f"{unit}, each +- {f['marginal_ci95_n']:.0f} N.")
+    if "interaction" in entry:
+        i = entry["interaction"]
+        words.append(f"Rake x speed: F({i['df_num']}, {i['df_denom']}) = {i['f']:.2f} "
+                     f"(p = {i['p_value']:.2g}).")
+    return " ".join(words)

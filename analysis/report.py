@@ -16,7 +16,7 @@ import jinja2
 import pandas as pd
 from markupsafe import Markup
 
-from analysis.effects import significance_words
+from analysis.effects import anova_words, significance_words
 from analysis.rupture import DISTURBED_SPEED_FRACTION
 from analysis.study import analytic_gaps
 from analysis.summary import AGREEMENT_DEG, AGREEMENT_FRACTION
@@ -212,8 +212,9 @@ def _size_study(study: dict, table_path) -> dict:
 
 
 def _effects_section(effects: dict) -> dict:
-    """Does rake matter, does speed: the paired effects and what they say."""
-    parts = []
+    """Does rake matter, does speed: the grid's blocked analysis of variance, then the paired
+    effects, and what they say."""
+    parts = [_note(anova_words(entry)) for entry in effects["blocked_anova"]]
     for name, factor, unit in (("rake_effect", "rake_deg", "deg"), ("speed_effect", "speed_m_s", "m/s")):
         entries = effects[name]
         parts.append(_note(significance_words(entries, factor, unit)))

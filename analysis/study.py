@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.analytic import asabe_d497_draft, mckyes_ali_draft, reece_draft, sweep_draft
-from analysis.effects import FACTORS, effects
+from analysis.effects import FACTORS, blocked_anova, effects
 from dempipe.atomic import read_json, read_table, write_csv, write_json
 from dempipe.sweep import GRID
 
@@ -196,8 +196,9 @@ def write_study_tables(drafts_path, passes_path, simulated_material_path, out_di
     drafts = pd.read_csv(drafts_path)
     at_reference = reference_rows(drafts, reference)
     passes = reference_rows(pd.read_csv(passes_path), reference)
-    write_json(f"{out_dir}/effects.json", {name: effects(passes, factor)
-                                           for name, factor in FACTORS.items()})
+    write_json(f"{out_dir}/effects.json", {**{name: effects(passes, factor)
+                                              for name, factor in FACTORS.items()},
+                                           "blocked_anova": blocked_anova(passes)})
     write_json(f"{out_dir}/draft_fit.json", {**fit_quadratic(at_reference, depth), "at": reference})
     simulated = read_json(simulated_material_path)
     soils = {name: {key: source[key] for key in ("cohesion_pa", "friction_angle_deg")}

@@ -129,3 +129,68 @@ def test_virtual_tests_agree_within_two_degrees_and_a_fifth_of_c():
     assert liggghts_triaxial["test"] == "liggghts_triaxial_check" and not liggghts_triaxial["agreed"]
     assert liggghts_triaxial["friction_angle_difference_deg"] == pytest.approx(-15.7)
 
+
+
+def _full_grid(rake_n_per_deg, bed_offsets_n, noise_n, seed=0):
+    """Synthetic passes (not engine results) over the paper's 6 rakes x 5 speeds on each bed:
+    draft = 3000 + rake_n_per_deg per degree + 300 per m/s + bed offset + noise."""
+    rng = np.random.default_rng(seed)
+    return pd.DataFrame([{"rake_deg": rake, "speed_m_s": speed, "depth_m": 0.2, "seed": bed,
+                          "draft_mean_n": 3000 + rake_n_per_deg * rake + 300 * speed + offset
+                          + rng.normal(0, noise_n), "draft_ci95_n": 2 * noise_n}
+                         for bed, offset in enumerate(bed_offsets_n, start=1)
+                         for rake in (5.0, 10.0, 15.0, 20.0, 25.0, 30.0)
+                         for speed in (2.0, 2.5, 3.0, 3.5, 4.0)])
+
+
+def test_the_blocked_analysis_finds_a_rake_trend_the_pairwise_effects_cannot():
+    from analysis.effects import blocked_anova
+
+    # 4 N/deg, 100 N from 5 to 30 deg, under 100 N of pass-to-pass noise and +-500 N beds
+    passes = _full_grid(4.0, [-500, 0, 500], noise_n=100, seed=2)
+    pairwise = effects(passes, "rake_deg")
+    assert sum(e["p_value"] < 0.05 for e in pairwise) <= 1
+    (entry,) = blocked_anova(passes)
+    assert entry["fitted"] and entry["beds"] == 3 and entry["conditions"] == 30
+    assert entry["residual_dof"] == 2 * 29
+    rake = entry["rake"]
+    assert (rake["df_num"], rake["df_denom"]) == (5, 58)
+    trend, half = rake["trend_n_per_unit"], rake["trend_ci95_n_per_unit"]
+    assert trend - half < 4.0 < trend + half and rake["trend_p_value"] < 0.01
+    assert entry["speed"]["trend_n_per_unit"] == pytest.approx(300, abs=3 * entry["speed"]["trend_ci95_n_per_unit"])
+    # the noise it reads is the passes' own, not the beds' offsets
+    assert entry["residual_sd_n"] == pytest.approx(100, rel=0.25)
+    assert entry["interaction"]["df_num"] == 20
+
+
+def test_the_blocked_analysis_is_statsmodels_two_way_anova_and_finds_no_rake_where_there_is_none():
+    import statsmodels.formula.api as smf
+    from statsmodels.stats.anova import anova_lm
+    from analysis.effects import blocked_anova
+
+    passes = _full_grid(0.0, [-500, 0, 500], noise_n=100, seed=5)
+    (entry,) = blocked_anova(passes)
+    assert entry["rake"]["p_value"] > 0.01 and entry["rake"]["trend_p_value"] > 0.01
+    reference = anova_lm(smf.ols("draft_mean_n ~ C(seed) + C(rake_deg) * C(speed_m_s)",
+                                 data=passes).fit(), typ=2)
+    assert entry["rake"]["f"] == pytest.approx(reference.loc["C(rake_deg)", "F"], rel=1e-9)
+    assert entry["speed"]["f"] == pytest.approx(reference.loc["C(speed_m_s)", "F"], rel=1e-9)
+    assert entry["interaction"]["f"] == pytest.approx(
+        reference.loc["C(rake_deg):C(speed_m_s)", "F"], rel=1e-9)
+    assert entry["residual_dof"] == reference.loc["Residual", "df"]
+
+
+def test_the_blocked_analysis_needs_complete_crossed_blocks():
+    from analysis.effects import blocked_anova
+
+    passes = _full_grid(4.0, [0, 100], noise_n=50)
+    # a bed that ran one condition only is left out; one complete bed is not enough
+    extra = passes.iloc[[0]].assign(seed=9)
+    (entry,) = blocked_anova(pd.concat([passes, extra]))
+    assert entry["beds"] == 2
+    (entry,) = blocked_anova(passes[passes.seed == 1])
+    assert not entry["fitted"] and "blocks need two" in entry["reason"]
+    # a condition off the grid (a validation pass at the grid's depth) unbalances it
+    off = passes.iloc[[0, 30]].assign(speed_m_s=3.6)
+    (entry,) = blocked_anova(pd.concat([passes, off]))
+    assert not entry["fitted"] and "do not cross" in entry["reason"]

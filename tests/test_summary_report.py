@@ -135,6 +135,10 @@ def test_the_summary_gathers_and_derives(run):
     assert len(summary["passes"]) == 4 and {p["replicates"] for p in summary["passes"]} == {2}
     rake = summary["rake_effect"]
     assert len(rake) == 2 and all(200 < e["effect_n"] < 400 for e in rake)
+    # and over the whole grid, the beds as blocks: 20 N per degree of rake
+    (grid,) = summary["blocked_anova"]
+    trend = grid["rake"]["trend_n_per_unit"], grid["rake"]["trend_ci95_n_per_unit"]
+    assert grid["residual_dof"] == 3 and abs(trend[0] - 20) < trend[1] < 20
     assert summary["engines"] == {"yade": "yade-synthetic", "liggghts": "liggghts-synthetic"}
 
 
@@ -162,6 +166,9 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert page.count("data:image/png;base64,") == 2
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in page and "<script>alert" not in page
     assert "Stress &amp; strain" in page
+    # does rake matter: the grid's blocked analysis before the paired effects
+    assert "over the whole grid (8 passes, 4 conditions on 2 beds as blocks" in page
+    assert page.index("over the whole grid") < page.index("paired differences on 2 beds")
     # a cohesion of 15 kPa beside one of 7 kPa, both plain
     assert "15080" in page and "1.508e+04" not in page
     # each estimate stands beside its interval, in the strength table and the agreement's
