@@ -126,7 +126,8 @@ def render_specimen(spheres_path, bonds_path, out) -> None:
 
 
 SIZE_TEST_LABELS = {"yade_triaxial": "YADE triaxial", "yade_shear_box": "YADE shear box",
-                    "liggghts_shear_box": "LIGGGHTS shear box"}
+                    "liggghts_shear_box": "LIGGGHTS shear box",
+                    "liggghts_triaxial": "LIGGGHTS triaxial cell"}
 
 
 def plot_size_study(table_path, out, *, target: dict, settings) -> None:
@@ -145,7 +146,7 @@ def plot_size_study(table_path, out, *, target: dict, settings) -> None:
     for ax, value, half, scale, goal, tolerance, label in panels:
         ax.axhspan(scale * (goal - tolerance), scale * (goal + tolerance), color="0.9",
                    label="target $\\pm$ tolerance")
-        for (test, rows), marker in zip(table.groupby("test", sort=False), "osD"):
+        for (test, rows), marker in zip(table.groupby("test", sort=False), "osD^"):
             line = ax.errorbar(rows.particles, scale * rows[value], yerr=scale * rows[half],
                                marker=marker, mfc="white", capsize=3, label=SIZE_TEST_LABELS[test])
             own = rows[rows.particle_factor == 1]

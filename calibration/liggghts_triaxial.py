@@ -144,12 +144,17 @@ def summarise_run(curve_path, provenance_path) -> dict:
             "porosity_consolidated": provenance["reported"]["porosity_consolidated"]}
 
 
-def tabulate_liggghts_cells(runs, table_path) -> pd.DataFrame:
+def cells_table(runs) -> pd.DataFrame:
     """``runs``: (curve, provenance) path pairs. The strength table, one row per run sorted by
-    confining pressure: a calibration iteration's (calibration/iteration.py fits it) or the
-    check's."""
-    table = pd.DataFrame([summarise_run(c, p) for c, p in runs]).sort_values(
+    confining pressure."""
+    return pd.DataFrame([summarise_run(c, p) for c, p in runs]).sort_values(
         "confining_pressure_pa", ignore_index=True, kind="stable")
+
+
+def tabulate_liggghts_cells(runs, table_path) -> pd.DataFrame:
+    """``cells_table`` written: a calibration iteration's (calibration/iteration.py fits it)
+    or the check's."""
+    table = cells_table(runs)
     write_csv(table_path, table)
     return table
 

@@ -19,6 +19,7 @@ import math
 import pandas as pd
 
 from calibration.iteration import fit_strength
+from calibration.liggghts_triaxial import cells_table
 from calibration.loop import tolerance_scale
 from calibration.shear_box import shear_strength_table
 from calibration.triaxial import runs_table
@@ -31,9 +32,13 @@ TABLE_COLUMNS = ("test", "particles", "particle_factor", "specimen_side_largest_
                  "friction_angle_ci95_deg", "engine_time_s")
 
 
-def strength_table(test: str, runs: list[tuple[float, str]]) -> pd.DataFrame:
-    """The peaks of one test and size: ``runs`` are (stress, file) pairs, the file a triaxial
-    run's summary.json or a shear curve."""
+def strength_table(test: str, runs: list[tuple[float, str]], provenance_paths) -> pd.DataFrame:
+    """The peaks of one test and size: ``runs`` are (stress, file) pairs, the file a YADE
+    triaxial run's summary.json, a LIGGGHTS cell's curve or a shear curve;
+    ``provenance_paths`` the runs' records, in the same order (a cell's pressure, seed and
+    porosity are read from its record)."""
+    if test == "liggghts_triaxial":
+        return cells_table([(path, record) for (_, path), record in zip(runs, provenance_paths)])
     if TESTS[test][1] == "triaxial":
         return runs_table([path for _, path in runs])
     return shear_strength_table(runs, TESTS[test][0])
@@ -53,7 +58,7 @@ def write_size_fit(test: str, runs: list[tuple[float, str]], provenance_paths, t
                    particle_dict: dict) -> dict:
     """One test at one size: its peaks table and pooled Coulomb fit, and the engine time of
     its runs (their provenance records' wall times)."""
-    table = strength_table(test, runs)
+    table = strength_table(test, runs, provenance_paths)
     write_csv(table_path, table)
     side = specimen_side(test, table, particles, particle_dict)
     fit = {"test": test, "particles": particles, "particle_factor": particle_factor,

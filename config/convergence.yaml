@@ -1,5 +1,7 @@
 # What the paper's coarse spheres and its time step cost: the validation pass on the paper's
 # calibrated soil (shared with config/paper.yaml) at three sphere sizes and two time steps.
+# The README's numbers for it were measured when that soil was calibrated in the shear box
+# (CDT rolling friction); on the soil calibrated in the cell it has not been run.
 seed: 1
 
 particles:
@@ -83,17 +85,19 @@ calibration:
     strength_scale: 21.638920511255552
   specimens_per_stress: 6
 
-liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
-  # As config/paper.yaml: where the LIGGGHTS loop converged on the 1600-sphere box, sheared
-  # at inertial number 1e-3 at every stress.
-  friction: 0.056670664585748536
+liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
+  # As config/paper.yaml: calibrated in the periodic triaxial cell (round 0).
+  calibration_test: triaxial
+  rolling_model: epsd
+  rolling_friction: 0.7
+  friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
   plasticity_depth: 0.021293785021801615
   adhesion_stiffness_ratio: 1.0   # kc / Kn
-  # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
-  # stress and unloaded before use, the way a soil bin is compacted.
-  compaction_stress_pa: 20000
+  # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
+  # unloaded before use, the way a soil bin is compacted.
+  compaction_stress_pa: 40000
   max_iterations: 4
 
 tool:                             # parametric duck-foot sweep (meshes/sweep.py); or give cad: {file: ...}

@@ -426,11 +426,13 @@ properties:
 
   liggghts_triaxial:
     description: >-
-      The bin's soil in a triaxial cell (calibration/liggghts_triaxial.py): the LIGGGHTS soil
-      its shear box calibrated, tested the way the target was measured, in a periodic cell
-      with the YADE triaxial's specimen size, confining pressures, strain rates and end
-      strain, compacted isotropically at liggghts_soil.compaction_stress_pa first. A check,
-      not part of the calibration: the report sets its c and phi beside the target's.
+      The bin's soil in a triaxial cell (calibration/liggghts_triaxial.py): the calibrated
+      LIGGGHTS soil tested the way the target was measured, in a periodic cell with the
+      YADE triaxial's specimen size, confining pressures, strain rates and end strain,
+      compacted isotropically at liggghts_soil.compaction_stress_pa first. A check, not part
+      of the calibration: the report sets its c and phi beside the target's. On a soil its
+      box calibrated, it says whether the box's c and phi hold in the target's test; on one
+      the cell calibrated, it runs on seeds the calibration did not use.
     type: object
     additionalProperties: false
     default: {}

@@ -1,10 +1,11 @@
 # Representative specimens: the paper's virtual tests and soils (config/paper.yaml) as it
-# calibrated them, each test also at half and twice its particles (size_study), and one pass,
+# calibrates them, each test also at half and twice its particles (size_study), and one pass,
 # the validation condition. Both engines start where config/paper.yaml converged in round 0,
 # so the study measures the calibrated soils, at the paper config's rates.
-# Measured at d5e0b73 (docs/physics.md, "The calibrated soils at their rates"): doubling the
-# paper's specimens moved c by -322 +- 614 Pa and phi by +0.31 +- 3.59 deg (LIGGGHTS box) and
-# by -108 +- 888 Pa and -0.35 +- 2.49 deg (YADE triaxial); 108 runs, 17298 s of engine time.
+# Measured at d5e0b73, when the paper config calibrated its LIGGGHTS soil in the shear box
+# (docs/physics.md, "The calibrated soils at their rates"): doubling the paper's specimens
+# moved c by -322 +- 614 Pa and phi by +0.31 +- 3.59 deg (LIGGGHTS box) and by -108 +- 888 Pa
+# and -0.35 +- 2.49 deg (YADE triaxial); 108 runs, 17298 s of engine time.
 # Results land in results/size_study/; `make size-study` runs the size study alone.
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
@@ -103,18 +104,21 @@ size_study:
   # on this soil with three specimens a stress (tests: [yade_shear_box], one-off at c7a6df8;
   # docs/physics.md): phi 54.13 -> 46.58 deg from 1600 to 3200 spheres, 18 runs beyond the
   # 1600-sphere ones, 8659 s of engine time; six specimens would take about 5.8 h of it
-  tests: [yade_triaxial, liggghts_shear_box]
+  tests: [yade_triaxial, liggghts_triaxial]
 
-liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + CDT rolling friction
-  # The soil config/paper.yaml calibrated on its 1600-sphere box (8278c08, round 0).
-  friction: 0.056670664585748536
+liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
+  # As config/paper.yaml: calibrated in the periodic triaxial cell (round 0).
+  calibration_test: triaxial
+  rolling_model: epsd
+  rolling_friction: 0.7
+  friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
   plasticity_depth: 0.021293785021801615
   adhesion_stiffness_ratio: 1.0   # kc / Kn
-  # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
-  # stress and unloaded before use, the way a soil bin is compacted.
-  compaction_stress_pa: 20000
+  # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
+  # unloaded before use, the way a soil bin is compacted.
+  compaction_stress_pa: 40000
   max_iterations: 4
 
 tool:                             # parametric duck-foot sweep (meshes/sweep.py); or give cad: {file: ...}

@@ -21,7 +21,7 @@ import yaml
 from dempipe.geometry import GeometryError, SweepGeometry
 from dempipe.specimen_size import shear_box_rate
 from dempipe.sweep import TOOL_PREFIX, label, with_values
-from dempipe.virtual_tests import TESTS
+from dempipe.virtual_tests import TESTS, calibration_test, size_study_tests
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 SCHEMA_PATH = REPOSITORY / "config" / "schema.yaml"
@@ -210,15 +210,16 @@ def _cross_checks(config: dict) -> list[str]:
     if factors is not None and not ({1, 2} <= set(factors) and factors == sorted(set(factors))):
         problems.append(f"size_study.particle_factors: value {factors} is not allowed; allowed: "
                         "strictly increasing factors that include 1 and 2")
-    soil_test = config["liggghts_soil"]["calibration_test"]
+    liggghts_test = calibration_test(config, "liggghts")
     for test in study.get("tests", ()):
-        if TESTS[test][0] == "liggghts" and test != f"liggghts_{soil_test}":
+        if TESTS[test][0] == "liggghts" and test != liggghts_test:
             problems.append(f"size_study.tests: value {test!r} is not the LIGGGHTS calibration's "
-                            f"test (liggghts_soil.calibration_test = {soil_test!r}), whose "
-                            "iteration 0 the size study extends; allowed: yade_triaxial, "
-                            "yade_shear_box" + (", liggghts_shear_box" if soil_test == "shear_box" else ""))
+                            f"test (liggghts_soil.calibration_test = "
+                            f"{config['liggghts_soil']['calibration_test']!r}), whose iteration 0 "
+                            f"the size study extends; allowed: yade_triaxial, yade_shear_box, "
+                            f"{liggghts_test}")
     # a box smaller than the config's is run only by a size study of a shear-box test
-    studies_a_box = any(TESTS[test][1] == "shear_box" for test in study.get("tests", ()))
+    studies_a_box = any(TESTS[test][1] == "shear_box" for test in size_study_tests(config))
     box_factors = factors if studies_a_box else None
     problems += _quasi_static_checks(p, t, config["shear_box"], min([1, *(box_factors or [])]))
     return problems

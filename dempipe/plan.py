@@ -21,7 +21,7 @@ from dempipe.naming import run_name
 from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
-from dempipe.virtual_tests import TESTS
+from dempipe.virtual_tests import TESTS, calibration_test, size_study_tests
 
 ENGINES = ("yade", "liggghts")
 # the file a finished specimen of each virtual test leaves
@@ -68,11 +68,10 @@ def prefixed(inputs, prefix: str) -> dict[str, str]:
 def particle_counts(config: dict, test: str) -> list[int]:
     """The specimen sizes a test is run at in the size study (none without its section, or
     for a test it leaves out)."""
-    study = config.get("size_study", {})
-    if test not in study.get("tests", ()):
+    if test not in size_study_tests(config):
         return []
     own = config[TESTS[test][1]]["specimen_particles"]
-    return [round(f * own) for f in study["particle_factors"]]
+    return [round(f * own) for f in config["size_study"]["particle_factors"]]
 
 
 def specimens(config: dict, test: str, particles: int | None = None) -> dict[str, dict]:
@@ -93,14 +92,6 @@ def specimens(config: dict, test: str, particles: int | None = None) -> dict[str
 def sized(section: dict, specimen: dict) -> dict:
     """A virtual test's config section at one specimen's particle count."""
     return {**section, "specimen_particles": specimen["particles"]}
-
-
-def calibration_test(config: dict, engine: str) -> str:
-    """The virtual test an engine calibrates with: YADE's bonded triaxial; the LIGGGHTS shear
-    box or triaxial cell (``liggghts_soil.calibration_test``)."""
-    if engine == "yade":
-        return "yade_triaxial"
-    return f"liggghts_{config['liggghts_soil']['calibration_test']}"
 
 
 def calibration_key(config: dict, engine: str, target: dict) -> str:

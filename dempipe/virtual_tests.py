@@ -8,3 +8,20 @@ TESTS = {
     "liggghts_shear_box": ("liggghts", "shear_box", "normal_stresses_pa", "sigma_n_pa"),
     "liggghts_triaxial": ("liggghts", "triaxial", "confining_pressures_pa", "sigma3_pa"),
 }
+
+
+def calibration_test(config: dict, engine: str) -> str:
+    """The virtual test an engine calibrates with: YADE's bonded triaxial; the LIGGGHTS shear
+    box or triaxial cell (``liggghts_soil.calibration_test``)."""
+    if engine == "yade":
+        return "yade_triaxial"
+    return f"liggghts_{config['liggghts_soil']['calibration_test']}"
+
+
+def size_study_tests(config: dict) -> list[str]:
+    """The tests a size study runs: those it names, or else each engine's calibration test
+    and the YADE box (the YADE soil's check); none without a size study."""
+    if "size_study" not in config:
+        return []
+    return config["size_study"].get(
+        "tests", ["yade_triaxial", "yade_shear_box", calibration_test(config, "liggghts")])

@@ -9,7 +9,8 @@ import yaml
 
 from dempipe import contact
 from dempipe.config import ConfigError, config_name, load_config, load_schema, validate_config
-from dempipe.plan import Plan
+from dempipe.plan import Plan, particle_counts
+from dempipe.virtual_tests import TESTS
 from tests.conftest import ROOT
 
 INJECTIONS = [
@@ -345,6 +346,11 @@ def test_a_size_study_of_the_liggghts_box_needs_the_box_calibration(raw):
         validate_config(raw)
     raw["size_study"]["tests"] = ["yade_triaxial"]
     validate_config(raw)
+    # by default the study takes each engine's calibration test, here the cell, and the YADE box
+    del raw["size_study"]["tests"]
+    cfg = validate_config(raw)
+    assert [test for test in TESTS if particle_counts(cfg, test)] == [
+        "yade_triaxial", "yade_shear_box", "liggghts_triaxial"]
 
 
 def test_the_config_reference_in_docs_is_current():
@@ -355,11 +361,13 @@ def test_the_config_reference_in_docs_is_current():
         "docs/config.md is stale: .venv/bin/python -m dempipe.config_reference > docs/config.md")
 
 
-def test_the_quick_convergence_config_runs_on_the_quick_calibrations():
-    # it measures the quick bin's spheres and step, not another soil: a drifted key would
-    # calibrate a second soil for it, and its drafts would not be the quick case's
+@pytest.mark.parametrize("names", [("quick", "convergence_quick"), ("paper", "convergence"),
+                                   ("paper", "size_study")])
+def test_the_studies_of_a_case_run_on_its_calibrations(names):
+    # each measures the case's spheres, step or specimens, not another soil: a drifted key
+    # would calibrate a second soil for it, and its numbers would not be the case's
     plans = [Plan.from_config(load_config(ROOT / "config" / f"{name}.yaml"), out="r")
-             for name in ("quick", "convergence_quick")]
+             for name in names]
     for engine in ("yade", "liggghts"):
         assert plans[0].calibration_key(engine) == plans[1].calibration_key(engine)
 

@@ -26,16 +26,17 @@ def test_the_configs_own_size_shares_its_runs_with_the_calibration(config):
     own = specimens(config, "yade_triaxial")
     assert "sigma3_pa~1000/seed~6" in own and len(own) == 3 * 6
     assert specimens(config, "yade_triaxial", 600) == own
-    doubled = specimens(config, "liggghts_shear_box", 800)
-    assert "particles~800/sigma_n_pa~10000/seed~6" in doubled
-    assert {v["particles"] for v in doubled.values()} == {800}
+    doubled = specimens(config, "liggghts_triaxial", 1200)
+    assert "particles~1200/sigma3_pa~10000/seed~6" in doubled
+    assert {v["particles"] for v in doubled.values()} == {1200}
 
 
 def test_counts_are_multiples_of_each_tests_specimen(config):
     assert particle_counts(config, "yade_triaxial") == [300, 600, 1200]
-    assert particle_counts(config, "liggghts_shear_box") == [800, 1600, 3200]
-    # the config leaves the YADE box out of its study
+    assert particle_counts(config, "liggghts_triaxial") == [300, 600, 1200]
+    # the config leaves the YADE box out of its study, and calibrates LIGGGHTS in the cell
     assert particle_counts(config, "yade_shear_box") == []
+    assert particle_counts(config, "liggghts_shear_box") == []
     no_factors = {"particle_factors": [], "tests": ["yade_triaxial"]}
     assert particle_counts({**config, "size_study": no_factors}, "yade_triaxial") == []
 

@@ -288,13 +288,15 @@ def test_the_liggghts_loop_calibrates_the_bins_soil_in_the_triaxial_cell(tmp_pat
 
     raw = yaml.safe_load((ROOT / "config" / "quick.yaml").read_text())
     raw["liggghts_soil"].update(QUICK_CELL_SOIL)
+    # and the cell's size study: its own cells and cells of twice the spheres
+    raw["size_study"] = {"particle_factors": [1, 2], "tests": ["liggghts_triaxial"]}
     config = tmp_path / "quick_cell.yaml"
     config.write_text(yaml.safe_dump(raw, sort_keys=False))
     cfg = validate_config(raw)
     plan = Plan.from_config(cfg, out="results/quick_cell",
                             target=resolve_target(cfg["calibration"]["target"]))
     result = snakemake("--cores", "2", "--configfile", str(config), "--directory", str(tmp_path),
-                       plan.material("liggghts"))
+                       plan.material("liggghts"), plan.size_study_outputs["size_study_table"])
     assert result.returncode == 0, result.stderr[-3000:]
     assert (tmp_path / "results" / "quick_cell" / "logs" / "run_liggghts_cell").is_dir()
     material = json.loads((tmp_path / plan.material("liggghts")).read_text())
@@ -305,5 +307,14 @@ def test_the_liggghts_loop_calibrates_the_bins_soil_in_the_triaxial_cell(tmp_pat
     assert material["friction_angle_deg"] == pytest.approx(32, abs=1.0)
     assert material["liggghts"]["rolling_model"] == "epsd"
     decks = list((tmp_path / plan.iteration_dir("liggghts", 0)).rglob("triaxial.in"))
-    assert len(decks) == material["specimens"]
+    assert len([deck for deck in decks if "particles~" not in str(deck)]) == material["specimens"]
     assert all("rolling_friction epsd\n" in deck.read_text() for deck in decks)
+    # the size study reads the calibration's own cells at 1x and cells of twice the spheres,
+    # which are still the cohesive, frictional soil (their side grows by 2^(1/3) in diameters)
+    sizes = pd.read_csv(tmp_path / plan.size_study_outputs["size_study_table"]).set_index("particle_factor")
+    assert list(sizes.test) == ["liggghts_triaxial"] * 2
+    own, doubled = sizes.loc[1.0], sizes.loc[2.0]
+    assert own.cohesion_pa == pytest.approx(material["cohesion_pa"], rel=1e-9)
+    assert doubled.particles == 2 * cfg["triaxial"]["specimen_particles"]
+    assert doubled.specimen_side_largest_diameters / own.specimen_side_largest_diameters == pytest.approx(2 ** (1 / 3), rel=0.05)
+    assert doubled.cohesion_pa > 0.5 * 7065 and 25 < doubled.friction_angle_deg < 40, doubled.to_dict()
