@@ -90,7 +90,9 @@ def significance_words(entries: list[dict], factor: str, unit: str) -> str:
             f"(80 % power) is {smallest:.0f} N.")
 
 
-ANOVA_FACTORS = {"rake": "rake_deg", "speed": "speed_m_s"}
+# each factor of the blocked analysis: its column and its unit
+ANOVA_FACTORS = {"rake": ("rake_deg", "deg"), "speed": ("speed_m_s", "m/s")}
+ANOVA_COLUMNS = [column for column, _ in ANOVA_FACTORS.values()]
 
 
 def blocked_anova(passes: pd.DataFrame, swept=()) -> list[dict]:
@@ -104,14 +106,14 @@ def blocked_anova(passes: pd.DataFrame, swept=()) -> list[dict]:
 
 def _anova(passes: pd.DataFrame, at: dict) -> dict | None:
     from scipy import stats  # deferred: the workflow imports this module in every job
-    factors = {name: column for name, column in ANOVA_FACTORS.items()
+    factors = {name: column for name, (column, _) in ANOVA_FACTORS.items()
                if passes[column].nunique() >= 2}
     if not factors:
         return None
-    conditions = passes.groupby(list(ANOVA_FACTORS.values())).seed.apply(frozenset)
+    conditions = passes.groupby(ANOVA_COLUMNS).seed.apply(frozenset)
     complete = sorted(frozenset.intersection(*conditions))
     beds, cells = len(complete), len(conditions)
-    crossed = math.prod(passes[column].nunique() for column in ANOVA_FACTORS.values())
+    crossed = math.prod(passes[column].nunique() for column in ANOVA_COLUMNS)
     reason = (f"{cells} conditions do not cross the {crossed} rake and speed pairs"
               if cells != crossed else
               f"{beds} bed(s) ran every condition; blocks need two" if beds < 2 else None)
@@ -119,7 +121,7 @@ def _anova(passes: pd.DataFrame, at: dict) -> dict | None:
         return {**at, "fitted": False, "reason": reason}
     rows = passes[passes.seed.isin(complete)]
     # the means of each condition, each bed and overall: the balanced design's estimates
-    condition_mean = rows.groupby(list(ANOVA_FACTORS.values())).draft_mean_n.transform("mean")
+    condition_mean = rows.groupby(ANOVA_COLUMNS).draft_mean_n.transform("mean")
     bed_mean = rows.groupby("seed").draft_mean_n.transform("mean")
     grand = rows.draft_mean_n.mean()
     residual = rows.draft_mean_n - condition_mean - bed_mean + grand
@@ -129,8 +131,10 @@ def _anova(passes: pd.DataFrame, at: dict) -> dict | None:
     entry = {**at, "fitted": True, "passes": int(len(rows)), "beds": beds, "conditions": cells,
              "residual_dof": dof, "residual_sd_n": math.sqrt(mse),
              "model": "draft ~ bed + rake + speed + rake x speed"}
+    marginal = {}  # each pass's factor-level mean, for the interaction
     for name, column in factors.items():
         means = rows.groupby(column).draft_mean_n.mean()
+        marginal[name] = rows[column].map(means)
         per_level = len(rows) / len(means)
         levels, m = means.index.to_numpy(float), means.to_numpy()
         df_num = len(means) - 1
@@ -145,8 +149,6 @@ def _anova(passes: pd.DataFrame, at: dict) -> dict | None:
                        "trend_n_per_unit": slope, "trend_ci95_n_per_unit": float(t975 * slope_se),
                        "trend_p_value": float(2 * stats.t.sf(abs(slope) / slope_se, dof))}
     if len(factors) == 2:
-        marginal = {column: rows.groupby(column).draft_mean_n.transform("mean")
-                    for column in factors.values()}
         interaction = condition_mean - sum(marginal.values()) + grand
         df_num = cells - 1 - sum(entry[name]["df_num"] for name in factors)
         if df_num > 0:
@@ -154,9 +156,6 @@ def _anova(passes: pd.DataFrame, at: dict) -> dict | None:
             entry["interaction"] = {"f": f, "df_num": df_num, "df_denom": dof,
                                     "p_value": float(stats.f.sf(f, df_num, dof))}
     return entry
-
-
-ANOVA_UNITS = {"rake": "deg", "speed": "m/s"}
 
 
 def anova_words(entry: dict) -> str:
@@ -167,7 +166,7 @@ def anova_words(entry: dict) -> str:
     words = [f"{where}, over the whole grid ({entry['passes']} passes, {entry['conditions']} "
              f"conditions on {entry['beds']} beds as blocks; the passes scatter by "
              f"{entry['residual_sd_n']:.0f} N about the model, {entry['residual_dof']} dof):"]
-    for name, unit in ANOVA_UNITS.items():
+    for name, (_, unit) in ANOVA_FACTORS.items():
         if name not in entry:
             continue
         f = entry[name]
