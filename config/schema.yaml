@@ -144,12 +144,22 @@ properties:
       check_interval_s: {type: number, minimum: 1.0e-4, maximum: 10, description: Simulated time between settling checks.}
 
   triaxial:
-    description: Virtual triaxial compression in YADE.
+    description: >-
+      Virtual triaxial compression: YADE's bonded specimen, and the LIGGGHTS periodic cell
+      (calibration/liggghts_triaxial.py) at the same stresses and rates.
     type: object
     additionalProperties: false
     required: [specimen_particles, confining_pressures_pa, strain_rate_1_s, max_axial_strain]
     properties:
       specimen_particles: {type: integer, minimum: 20, maximum: 20000}
+      liggghts_specimen_particles:
+        description: >-
+          The LIGGGHTS cell's spheres, where its soil needs a larger cell than YADE's specimen
+          (the size study says); without it, specimen_particles. Part of the LIGGGHTS
+          calibration's key, not of YADE's.
+        type: integer
+        minimum: 20
+        maximum: 20000
       confining_pressures_pa:
         description: Confining pressures sigma3, one run each, strictly increasing.
         type: array

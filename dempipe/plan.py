@@ -21,7 +21,8 @@ from dempipe.naming import run_name
 from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
-from dempipe.virtual_tests import TESTS, calibration_test, size_study_tests
+from dempipe.virtual_tests import (CELL_PARTICLES, TESTS, calibration_test, size_study_tests,
+                                   test_section)
 
 ENGINES = ("yade", "liggghts")
 # the file a finished specimen of each virtual test leaves
@@ -70,7 +71,7 @@ def particle_counts(config: dict, test: str) -> list[int]:
     for a test it leaves out)."""
     if test not in size_study_tests(config):
         return []
-    own = config[TESTS[test][1]]["specimen_particles"]
+    own = test_section(config, test)["specimen_particles"]
     return [round(f * own) for f in config["size_study"]["particle_factors"]]
 
 
@@ -79,7 +80,7 @@ def specimens(config: dict, test: str, particles: int | None = None) -> dict[str
     (``sigma3_pa~1000/seed~1``), under ``particles~N/`` unless N is the config's own count,
     so the config's size shares its runs with the calibration's iteration 0."""
     _, section, stresses, stress_key = TESTS[test]
-    own = config[section]["specimen_particles"]
+    own = test_section(config, test)["specimen_particles"]
     particles = own if particles is None else particles
     prefix = "" if particles == own else run_name(particles=particles) + "/"
     first = config["seed"]
@@ -100,8 +101,8 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
     def kept(section, values):
         if not isinstance(values, dict):
             return values
-        left_out = CHECK_ONLY_KEYS + (YADE_LOOP_KEYS if (engine, section) == ("liggghts", "calibration")
-                                      else ())
+        left_out = CHECK_ONLY_KEYS + {("liggghts", "calibration"): YADE_LOOP_KEYS,
+                                      ("yade", "triaxial"): (CELL_PARTICLES,)}.get((engine, section), ())
         return {key: value for key, value in values.items()
                 if key not in left_out and KEY_NEUTRAL_DEFAULTS.get(key, ()) != value}
 
@@ -238,7 +239,8 @@ class Plan:
 
     def liggghts_triaxial_setup(self, run: str) -> dict:
         """What rendering one of them takes (``calibration.liggghts_triaxial``)."""
-        return self._cell_setup(self.cfg["triaxial"], self.liggghts_triaxial_runs[run]["stress"])
+        return self._cell_setup(test_section(self.cfg, "liggghts_triaxial"),
+                                self.liggghts_triaxial_runs[run]["stress"])
 
     def _cell_setup(self, triaxial: dict, pressure: float) -> dict:
         """A LIGGGHTS cell's setup, the check's or a calibration specimen's."""
@@ -309,6 +311,10 @@ class Plan:
                   "yade_shear_box": f"{self.out}/shear_box/start"}[test]
         return [(info["stress"], f"{folder}/{name}/{SPECIMEN_RESULT[test]}")
                 for name, info in self.size_specimens[test][int(particles)].items()]
+
+    def size_factor(self, test: str, particles) -> float:
+        """A size-study specimen's particle count as a multiple of its test's own."""
+        return round(int(particles) / test_section(self.cfg, test)["specimen_particles"], 6)
 
     def size_run_provenance(self, test: str, particles) -> list[str]:
         """The provenance record beside each of ``size_runs``' result files."""

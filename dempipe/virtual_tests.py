@@ -10,6 +10,20 @@ TESTS = {
 }
 
 
+# the triaxial section's own count for the LIGGGHTS cell, when its soil needs a larger cell
+# than YADE's bonded specimen
+CELL_PARTICLES = "liggghts_specimen_particles"
+
+
+def test_section(config: dict, test: str) -> dict:
+    """A virtual test's config section, with ``specimen_particles`` that test's own: the
+    LIGGGHTS cell's is ``triaxial.liggghts_specimen_particles`` where it is given."""
+    section = config[TESTS[test][1]]
+    if test == "liggghts_triaxial" and CELL_PARTICLES in section:
+        return {**section, "specimen_particles": section[CELL_PARTICLES]}
+    return section
+
+
 def calibration_test(config: dict, engine: str) -> str:
     """The virtual test an engine calibrates with: YADE's bonded triaxial; the LIGGGHTS shear
     box or triaxial cell (``liggghts_soil.calibration_test``)."""

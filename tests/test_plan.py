@@ -188,6 +188,30 @@ def test_a_liggghts_soil_calibrated_in_the_cell_runs_cells_keyed_by_the_triaxial
     assert f"liggghts triaxial iter0 {name}" in records
 
 
+def test_the_liggghts_cell_can_be_larger_than_yades_specimen_and_keys_only_its_calibration(quick_raw):
+    quick_raw["liggghts_soil"]["calibration_test"] = "triaxial"
+    quick_raw["size_study"] = {"particle_factors": [1, 2], "tests": ["yade_triaxial", "liggghts_triaxial"]}
+    same = plan_of(copy.deepcopy(quick_raw))
+    yade = quick_raw["triaxial"]["specimen_particles"]
+    quick_raw["triaxial"]["liggghts_specimen_particles"] = 3 * yade
+    plan = plan_of(quick_raw)
+    # the cells, the calibration's and the check's, are the LIGGGHTS count; YADE's are its own
+    assert {i["particles"] for i in plan.specimens["liggghts"].values()} == {3 * yade}
+    assert {i["particles"] for i in plan.specimens["yade"].values()} == {yade}
+    name = next(iter(plan.specimens["liggghts"]))
+    assert plan.specimen_setup("liggghts", name)["triaxial"]["specimen_particles"] == 3 * yade
+    check = next(iter(plan.liggghts_triaxial_runs))
+    assert plan.liggghts_triaxial_setup(check)["triaxial"]["specimen_particles"] == 3 * yade
+    # the size study doubles each test's own specimen, and its 1x cells are the calibration's
+    assert sorted(plan.size_specimens["liggghts_triaxial"]) == [3 * yade, 6 * yade]
+    assert sorted(plan.size_specimens["yade_triaxial"]) == [yade, 2 * yade]
+    assert set(plan.size_specimens["liggghts_triaxial"][3 * yade]) == set(plan.specimens["liggghts"])
+    assert plan.size_factor("liggghts_triaxial", 6 * yade) == 2
+    # another LIGGGHTS calibration; the YADE one is untouched
+    assert plan.calibration_key("liggghts") != same.calibration_key("liggghts")
+    assert plan.calibration_key("yade") == same.calibration_key("yade")
+
+
 def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
     assert Plan.from_config(validate_config(copy.deepcopy(quick_raw)), out="r").size_fits == []
     quick_raw["size_study"] = {"particle_factors": [0.5, 1, 2]}

@@ -14,7 +14,7 @@ rule size_fit:
         fit=f"{OUT}/size_study/{{size_test}}/particles~{{particles}}/fit.json",
     params:
         runs=lambda wildcards: PLAN.size_runs(wildcards.size_test, wildcards.particles),
-        factor=lambda wildcards: round(int(wildcards.particles) / CFG[TESTS[wildcards.size_test][1]]["specimen_particles"], 6),
+        factor=lambda wildcards: PLAN.size_factor(wildcards.size_test, wildcards.particles),
         particle_count=lambda wildcards: int(wildcards.particles),
         particles=CFG["particles"],
     log:
