@@ -47,7 +47,7 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, model: dict, soi
         "box_height": max(bin_cfg["height_m"] + 2.0, column + 2 * r_max),
         "insert_zlo": r_max,
         "insert_zhi": column + r_max,
-        "radii": radii,
+        "class_radii": radii,
         "mass_fraction": 1.0 / len(radii),
         "density": particles["density_kg_m3"],
         "insertion_fraction": fill["insertion_volume_fraction"],

@@ -338,10 +338,11 @@ def test_liggghts_seeds_are_distinct_primes_over_10000():
 
 
 def test_a_templates_digest_follows_every_template_it_includes(tmp_path):
-    # the LIGGGHTS box includes the specimen, which includes the soil model and the lid
+    # the LIGGGHTS box includes the specimen, which includes the soil model, the size classes
+    # and the lid
     assert set(template_sources("liggghts/shear_box.in.j2")) == {
         "liggghts/shear_box.in.j2", "liggghts/specimen.in.j2", "liggghts/lid.in.j2",
-        "liggghts/soil_model.in.j2"}
+        "liggghts/soil_model.in.j2", "liggghts/size_classes.in.j2"}
     # a name built while rendering may be any template beside its includer
     assert {"yade/triaxial_walls.py.j2", "yade/triaxial_periodic.py.j2"} <= set(
         template_sources("yade/triaxial.py.j2"))
