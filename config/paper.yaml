@@ -54,6 +54,11 @@ fill:
 
 triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one between
   specimen_particles: 600
+  # The LIGGGHTS cell: on the bin's soil c fell by -1782, -1221 and -276 Pa at the doublings
+  # 300 -> 2400 (six seeds a stress; the last +- 1233 Pa, inside the 706-Pa tolerance in
+  # estimate), phi rose +0.59, +1.14 and +1.50 +- 3.42 deg, none resolved (docs/physics.md).
+  # 1200 is the smallest cell c is settled in; 2400 would cost twice its engine time.
+  liggghts_specimen_particles: 1200
   confining_pressures_pa: [1000, 4000, 10000]
   # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3); 4 and 10 kPa
   # load at 2 and 3.16 times the rate, the same inertial number, in 0.53 and 0.34 of the
@@ -114,19 +119,22 @@ calibration:
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
   # Calibrated in the target's own test, the periodic triaxial cell of the `triaxial` section
-  # (600 spheres, 1/4/10 kPa, six seeds a stress). The box soil this config calibrated
+  # (1200 spheres, 1/4/10 kPa, six seeds a stress). The box soil this config calibrated
   # before (CDT rolling, friction 0.0567: c = 6793 +- 494 Pa, phi = 32.35 +- 2.89 deg in its
   # 1600-sphere box) read c = 1720 +- 715 Pa, phi = 17.7 +- 3.9 deg in this cell: CDT holds
   # no rolling moment at rest (docs/physics.md, "Calibrating in the cell, measured").
   calibration_test: triaxial
-  # EPSD holds rolling moments; at mu_r 0.7 and friction 0.45 the 18 cells read c = 7489 +-
-  # 1312 Pa, phi = 32.45 +- 3.54 deg, round 0 (one-off at e6499c0, 695 s of engine time).
+  # EPSD holds rolling moments. At mu_r 0.7, friction 0.45 and depth 0.02129 the 1200-sphere
+  # cells read c = 6268 +- 1064 Pa, phi = 33.59 +- 2.97 deg; mu_r, not friction, is the cell's
+  # lever on phi (0.6 -> 1.0 raised it by 11 deg, friction 0.2 -> 0.45 by 2.7), so mu_r went
+  # to 0.62 and the depth x 1.05, placed by hand: round 0 then read c = 6909 +- 853 Pa, phi =
+  # 32.24 +- 2.38 deg (measured, docs/physics.md).
   rolling_model: epsd
-  rolling_friction: 0.7
+  rolling_friction: 0.62
   friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.021293785021801615
+  plasticity_depth: 0.022358474272891696
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
   # unloaded before use, the way a soil bin is compacted; 40 kPa is the stress at which this
