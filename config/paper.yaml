@@ -126,9 +126,9 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   calibration_test: triaxial
   # EPSD holds rolling moments. At mu_r 0.7, friction 0.45 and depth 0.02129 the 1200-sphere
   # cells read c = 6268 +- 1064 Pa, phi = 33.59 +- 2.97 deg; mu_r, not friction, is the cell's
-  # lever on phi (0.6 -> 1.0 raised it by 11 deg, friction 0.2 -> 0.45 by 2.7), so mu_r went
-  # to 0.62 and the depth x 1.05, placed by hand: round 0 then read c = 6909 +- 853 Pa, phi =
-  # 32.24 +- 2.38 deg (measured, docs/physics.md).
+  # lever on phi (600-sphere probes: mu_r 0.6 -> 0.8 raised it by 8 deg, friction 0.2 -> 0.45
+  # by 2.7), so mu_r went to 0.62 and the depth x 1.05, placed by hand: round 0 then read
+  # c = 6909 +- 853 Pa, phi = 32.24 +- 2.38 deg (measured, docs/physics.md).
   rolling_model: epsd
   rolling_friction: 0.62
   friction: 0.45
