@@ -109,7 +109,7 @@ LIGGGHTS_AGREEMENT_NOTE = {
         "The LIGGGHTS box tests the bin's soil, another contact model calibrated to the "
         "same target; its difference is that of the two calibrations' outcomes. The LIGGGHTS "
         "triaxial row is that same soil in the test the target was measured with (a periodic "
-        "cell, the YADE triaxial's specimen size, stresses and rates): where it lies below the "
+        "cell at the YADE triaxial's stresses and rates): where it lies below the "
         "target, the bin's soil matches the target as a shear box reads it, not as a triaxial "
         "test does, and the passes run the weaker soil (measured on the paper config's box "
         "soil with CDT rolling friction: phi 14.4 +- 4.5 deg and c 75 +- 15 % below the YADE "
@@ -117,8 +117,8 @@ LIGGGHTS_AGREEMENT_NOTE = {
         "soil in a triaxial cell\")."),
     "triaxial": (
         "The LIGGGHTS cell row is the bin's soil, another contact model, calibrated to the "
-        "same target in the test the target was measured with (a periodic cell, the YADE "
-        "triaxial's specimen size, stresses and rates); its difference is that of the two "
+        "same target in the test the target was measured with (a periodic cell at the YADE "
+        "triaxial's stresses and rates); its difference is that of the two "
         "calibrations' outcomes. Its check is the same soil on seeds the calibration did not "
         "use: a second draw, whose difference is the calibration's own scatter."),
 }
