@@ -22,7 +22,7 @@ from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
 from dempipe.virtual_tests import (CELL_PARTICLES, TESTS, calibration_test, size_study_tests,
-                                   test_section)
+                                   section_of)
 
 ENGINES = ("yade", "liggghts")
 # the file a finished specimen of each virtual test leaves
@@ -71,7 +71,7 @@ def particle_counts(config: dict, test: str) -> list[int]:
     for a test it leaves out)."""
     if test not in size_study_tests(config):
         return []
-    own = test_section(config, test)["specimen_particles"]
+    own = section_of(config, test)["specimen_particles"]
     return [round(f * own) for f in config["size_study"]["particle_factors"]]
 
 
@@ -80,7 +80,7 @@ def specimens(config: dict, test: str, particles: int | None = None) -> dict[str
     (``sigma3_pa~1000/seed~1``), under ``particles~N/`` unless N is the config's own count,
     so the config's size shares its runs with the calibration's iteration 0."""
     _, section, stresses, stress_key = TESTS[test]
-    own = test_section(config, test)["specimen_particles"]
+    own = section_of(config, test)["specimen_particles"]
     particles = own if particles is None else particles
     prefix = "" if particles == own else run_name(particles=particles) + "/"
     first = config["seed"]
@@ -239,7 +239,7 @@ class Plan:
 
     def liggghts_triaxial_setup(self, run: str) -> dict:
         """What rendering one of them takes (``calibration.liggghts_triaxial``)."""
-        return self._cell_setup(test_section(self.cfg, "liggghts_triaxial"),
+        return self._cell_setup(section_of(self.cfg, "liggghts_triaxial"),
                                 self.liggghts_triaxial_runs[run]["stress"])
 
     def _cell_setup(self, triaxial: dict, pressure: float) -> dict:
@@ -314,7 +314,7 @@ class Plan:
 
     def size_factor(self, test: str, particles) -> float:
         """A size-study specimen's particle count as a multiple of its test's own."""
-        return round(int(particles) / test_section(self.cfg, test)["specimen_particles"], 6)
+        return round(int(particles) / section_of(self.cfg, test)["specimen_particles"], 6)
 
     def size_run_provenance(self, test: str, particles) -> list[str]:
         """The provenance record beside each of ``size_runs``' result files."""

@@ -15,7 +15,7 @@ TESTS = {
 CELL_PARTICLES = "liggghts_specimen_particles"
 
 
-def test_section(config: dict, test: str) -> dict:
+def section_of(config: dict, test: str) -> dict:
     """A virtual test's config section, with ``specimen_particles`` that test's own: the
     LIGGGHTS cell's is ``triaxial.liggghts_specimen_particles`` where it is given."""
     section = config[TESTS[test][1]]
