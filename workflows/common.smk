@@ -8,7 +8,7 @@ from calibration.loop import Settings, loop_ends
 from calibration.targets import resolve_target
 from dempipe.config import config_name, read_yaml, validate_config
 from dempipe.joblog import logged
-from dempipe.plan import CALIBRATIONS, ENGINES, TESTS, Plan
+from dempipe.plan import CALIBRATIONS, ENGINES, Plan
 
 # Each config file stands alone: without --configfile the paper's case is read, and a given
 # file is not merged onto it, so a key missing from a user's file is an error, not a default.
