@@ -15,7 +15,7 @@ import pandas as pd
 
 from calibration.loop import (Settings, best, converged, interval_within_tolerance, propose,
                               specimens_for_tolerance)
-from calibration.materials import yade_material
+from calibration.materials import micro_of, yade_material
 from calibration.mohr import fit_envelope
 from calibration.shear_box import fit_shear
 from dempipe.atomic import read_json, write_csv, write_json, write_text
@@ -84,7 +84,8 @@ def _parameter_columns(engine: str, micro: dict, sections: dict) -> dict:
         bond = model["pfc3d"]["bond"]
         return {"bond_normal_strength_pa": bond["normal_strength_pa"],
                 "bond_shear_strength_pa": bond["shear_strength_pa"]}
-    return {"plasticity_depth": model["liggghts"]["plasticity_depth"]}
+    soil = model["liggghts"]
+    return {key: soil[key] for key in ("friction", "rolling_friction", "plasticity_depth")}
 
 
 def history_table(fits: list[dict], engine: str, test: str, sections: dict) -> pd.DataFrame:
@@ -92,7 +93,7 @@ def history_table(fits: list[dict], engine: str, test: str, sections: dict) -> p
     load, peak = PEAK_COLUMNS[test]
     rows = []
     for fit in fits:
-        micro = {"friction": fit["friction"], "strength_scale": fit["strength_scale"]}
+        micro = micro_of(fit)
         row = {"iteration": fit["iteration"], **micro, **_parameter_columns(engine, micro, sections)}
         # the mean peak of the specimens at each stress
         peaks_table = pd.DataFrame(fit["peaks"])
@@ -163,7 +164,7 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
                            f"{chosen['friction_angle_ci95_deg']:.2g} deg (95 % intervals of the "
                            f"fit through {chosen['points']} specimens' peaks); the intervals "
                            + interval_words(inside, needed, chosen["points"]) + ".\n")
-    micro = {"friction": chosen["friction"], "strength_scale": chosen["strength_scale"]}
+    micro = micro_of(chosen)
     material = {
         "engine": engine,
         "test": test,

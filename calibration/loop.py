@@ -5,8 +5,10 @@ parameters -> run the virtual tests (Snakemake jobs) -> fit c and phi -> test th
 rule -> propose again. Every decision is a pure function of the history on disk, so a
 calibration resumes after a crash and reruns give the same sequence.
 
-Two micro-parameters are iterated: the inter-particle friction coefficient mu, which mostly
-sets phi, and one factor k scaling the model's cohesion, which mostly sets c. In YADE k scales
+Two micro-parameters are iterated: a friction coefficient mu, which mostly sets phi, and one
+factor k scaling the model's cohesion, which mostly sets c. mu is the sliding friction, except
+in the LIGGGHTS triaxial cell, where the config can name the rolling friction instead
+(liggghts_soil.calibrate_phi_with): there the rolling springs, not sliding, hold phi. In YADE k scales
 both bond strengths (their ratio stays the config's); in LIGGGHTS it scales the hysteresis
 model's plasticity depth, to which a compacted contact's pull-off is proportional. Measured
 on the YADE model, c grows roughly as a power of k (k 7 -> 75 took c from 0.5 to 22 kPa), so
@@ -14,7 +16,7 @@ the search works on
     x = (mu, ln k),   y = (phi [deg], asinh(c / c_ref)),   c_ref = c_scale / 10,
 where asinh is logarithmic for large c and still defined for the small negative cohesions a
 fit can return. It is Broyden's method on y(x) - y_target from a diagonal Jacobian (dphi/dmu
-~ 80 deg, d asinh(c/c_ref) / d ln k ~ 1), each row of it updated only by a change that
+from INITIAL_PHI_SLOPE, d asinh(c/c_ref) / d ln k ~ 1), each row of it updated only by a change that
 lies outside its two fits' 95 % intervals (an update from noise divided by a small step is
 large and wrong: the Table 2 soil's loop overshot so, docs/physics.md), each step scaled
 down as a whole to |d mu| <= 0.15 and a factor of 5 in k, then kept inside the configured
@@ -28,7 +30,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-INITIAL_JACOBIAN = np.array([[80.0, 0.0], [0.0, 1.0]])
+# dphi/dmu (deg per unit) the search starts from. Sliding friction: about 80 in the box
+# (measured on the YADE model). Rolling friction in the LIGGGHTS cell: 40 in 600-sphere cells
+# (mu_r 0.6 -> 0.8 raised phi by 8 deg) and 17 in 1200-sphere ones (0.7 -> 0.62 lowered it by
+# 1.35 deg; measured, docs/physics.md); the smaller takes the larger first step, which
+# MAX_STEP bounds.
+INITIAL_PHI_SLOPE = {"friction": 80.0, "rolling_friction": 20.0}
 MAX_STEP = np.array([0.15, math.log(5.0)])
 
 
@@ -36,8 +43,9 @@ MAX_STEP = np.array([0.15, math.log(5.0)])
 class Settings:
     friction_angle_tolerance_deg: float
     cohesion_tolerance_fraction: float
-    friction_min: float
-    friction_max: float
+    # the coefficient stepped for phi (a micro-parameter's name) and its bounds
+    phi_parameter_min: float
+    phi_parameter_max: float
     strength_scale_min: float
     strength_scale_max: float
     # calibration.converged_when: "interval" asks the 95 % intervals to lie inside the
@@ -47,6 +55,7 @@ class Settings:
     # specimens resolves c to about +- 450-750 Pa (the paper soil's two engines, measured), so
     # a target below 5 kPa is matched within this many pascals, not within its fraction.
     cohesion_floor_pa: float = 500.0
+    phi_parameter: str = "friction"
 
     @classmethod
     def from_config(cls, config: dict, engine: str) -> "Settings":
@@ -54,11 +63,17 @@ class Settings:
         calibration = config["calibration"]
         own = {"yade": calibration, "liggghts": config["liggghts_soil"]}[engine]
         scale = {"yade": "bond_strength_scale", "liggghts": "cohesion_scale"}[engine]
+        phi_parameter = own.get("calibrate_phi_with", "friction")
         return cls(friction_angle_tolerance_deg=calibration["friction_angle_tolerance_deg"],
                    cohesion_tolerance_fraction=calibration["cohesion_tolerance_fraction"],
-                   friction_min=own["friction_min"], friction_max=own["friction_max"],
+                   phi_parameter=phi_parameter,
+                   phi_parameter_min=own[f"{phi_parameter}_min"],
+                   phi_parameter_max=own[f"{phi_parameter}_max"],
                    strength_scale_min=own[f"{scale}_min"], strength_scale_max=own[f"{scale}_max"],
                    interval_required=calibration["converged_when"] == "interval")
+
+    def initial_jacobian(self) -> np.ndarray:
+        return np.diag([INITIAL_PHI_SLOPE[self.phi_parameter], 1.0])
 
     def cohesion_scale(self, target_cohesion: float) -> float:
         return max(target_cohesion, self.cohesion_floor_pa / self.cohesion_tolerance_fraction)
@@ -147,8 +162,8 @@ def score(result: dict, target: dict, settings: Settings) -> float:
                             dc / settings.cohesion_tolerance_fraction))
 
 
-def _x(entry: dict) -> np.ndarray:
-    return np.array([entry["friction"], math.log(entry["strength_scale"])])
+def _x(entry: dict, settings: Settings) -> np.ndarray:
+    return np.array([entry[settings.phi_parameter], math.log(entry["strength_scale"])])
 
 
 def _cohesion_reference(target: dict, settings: Settings) -> float:
@@ -180,9 +195,9 @@ def _noise(before: dict, after: dict, target: dict, settings: Settings) -> np.nd
 def jacobian(history: list[dict], target: dict, settings: Settings) -> np.ndarray:
     """Broyden's rank-one updates of the initial Jacobian along the iterations so far, each
     row only from a change its fits resolve."""
-    jac = INITIAL_JACOBIAN.copy()
+    jac = settings.initial_jacobian()
     for before, after in zip(history, history[1:]):
-        dx = _x(after) - _x(before)
+        dx = _x(after, settings) - _x(before, settings)
         df = _residual(after, target, settings) - _residual(before, target, settings)
         if dx @ dx > 1e-12:
             rows = ~(np.abs(df) <= _noise(before, after, target, settings))  # nan noise: updated
@@ -201,13 +216,14 @@ def propose(history: list[dict], target: dict, settings: Settings) -> dict:
     try:
         step = -np.linalg.solve(jac, residual)
     except np.linalg.LinAlgError:
-        step = -np.linalg.solve(INITIAL_JACOBIAN, residual)
+        step = -np.linalg.solve(settings.initial_jacobian(), residual)
     # Shrink the whole step to the limits, keeping its direction: clipping each component
     # alone would keep the compensation in one parameter for a move the other never makes.
     step *= min(1.0, float(np.min(MAX_STEP / np.maximum(np.abs(step), 1e-300))))
-    friction, log_scale = _x(last) + step
+    coefficient, log_scale = _x(last, settings) + step
     return {
-        "friction": float(np.clip(friction, settings.friction_min, settings.friction_max)),
+        settings.phi_parameter: float(np.clip(coefficient, settings.phi_parameter_min,
+                                              settings.phi_parameter_max)),
         "strength_scale": float(np.clip(math.exp(log_scale), settings.strength_scale_min,
                                              settings.strength_scale_max)),
     }

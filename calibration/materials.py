@@ -6,10 +6,16 @@ from dempipe import contact
 from dempipe.atomic import read_json
 
 
-def initial_micro(section: dict) -> dict:
-    """The micro-parameters of a config section as it stands: its friction (``contact``,
-    Table 3, for YADE; ``liggghts_soil`` for LIGGGHTS) at strength factor 1."""
-    return {"friction": section["friction"], "strength_scale": 1.0}
+# the coefficients a calibration can step for phi (calibration.loop.INITIAL_PHI_SLOPE's keys)
+# and the cohesion factor: the micro-parameters an iteration records
+MICRO_KEYS = ("friction", "rolling_friction", "strength_scale")
+
+
+def initial_micro(section: dict, phi_parameter: str = "friction") -> dict:
+    """The micro-parameters of a config section as it stands: the coefficient stepped for phi
+    (``contact``'s friction, Table 3, for YADE; ``liggghts_soil``'s friction or rolling
+    friction for LIGGGHTS) at strength factor 1."""
+    return {phi_parameter: section[phi_parameter], "strength_scale": 1.0}
 
 
 def start_micro(config: dict, engine: str) -> dict:
@@ -18,7 +24,13 @@ def start_micro(config: dict, engine: str) -> dict:
     if engine == "yade":
         start = config["calibration"].get("start")
         return dict(start) if start else initial_micro(config["contact"])
-    return initial_micro(config["liggghts_soil"])
+    soil = config["liggghts_soil"]
+    return initial_micro(soil, soil["calibrate_phi_with"])
+
+
+def micro_of(record: dict) -> dict:
+    """The micro-parameters in an iteration's record (its micro.json or fit.json)."""
+    return {key: record[key] for key in MICRO_KEYS if key in record}
 
 
 def yade_material(particles: dict, contact_cfg: dict, bond: dict, micro: dict) -> dict:

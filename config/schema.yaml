@@ -369,8 +369,9 @@ properties:
     properties:
       friction:
         description: >-
-          Friction coefficient between soil spheres the calibration starts from (the
-          adhesion raises the soil's friction angle, so it starts below contact.friction).
+          Friction coefficient between soil spheres (the adhesion raises the soil's friction
+          angle, so it lies below contact.friction): where the calibration starts when it
+          steps friction (calibrate_phi_with), else the soil's friction throughout.
         type: number
         minimum: 0
         maximum: 2
@@ -412,7 +413,8 @@ properties:
       rolling_friction:
         description: >-
           coefficientRollingFriction between soil spheres (default contact.rolling_resistance,
-          the YADE material's rolling resistance).
+          the YADE material's rolling resistance): where the calibration starts when it steps
+          rolling friction (calibrate_phi_with), else the soil's rolling friction throughout.
         type: number
         minimum: 0
         maximum: 2
@@ -429,8 +431,19 @@ properties:
         type: integer
         minimum: 1
         maximum: 4
+      calibrate_phi_with:
+        description: >-
+          The coefficient the LIGGGHTS loop steps to set phi (the plasticity depth sets c).
+          friction: the sliding friction, the shear box's lever (about 80 deg per unit there).
+          rolling_friction: the EPSD rolling friction, the triaxial cell's lever (about 20-40
+          deg per unit of it there, against about 11 per unit of sliding friction; measured,
+          docs/physics.md); it needs rolling_friction given, as the loop's start.
+        enum: [friction, rolling_friction]
+        default: friction
       friction_min: {type: number, minimum: 0, maximum: 2, default: 0.001}
       friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
+      rolling_friction_min: {type: number, minimum: 0, maximum: 2, default: 0.01}
+      rolling_friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
       cohesion_scale_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3}
       cohesion_scale_max: {type: number, minimum: 1, maximum: 1.0e+3, default: 100}
 

@@ -189,11 +189,7 @@ def _cross_checks(config: dict) -> list[str]:
         if any(b_ <= a for a, b_ in zip(values, values[1:])):
             problems.append(f"{key}: value {values} is not allowed; allowed: strictly increasing values")
     problems += _calibration_checks(config["calibration"], config["contact"])
-    soil = config["liggghts_soil"]
-    if not soil["friction_min"] <= soil["friction"] <= soil["friction_max"]:
-        problems.append(f"liggghts_soil.friction: value {soil['friction']} lies outside "
-                        f"liggghts_soil.friction_min/max = [{soil['friction_min']}, "
-                        f"{soil['friction_max']}]; allowed: inside them")
+    problems += _phi_parameter_checks(config["liggghts_soil"])
     problems += _liggghts_soil_checks(config["contact"])
     for key, path in config.get("measurements", {}).items():
         if not (REPOSITORY / path).is_file():
@@ -266,6 +262,20 @@ def _quasi_static_checks(particles: dict, triaxial: dict, shear_box: dict,
                 f"lowest {stress_name}, above {name}.max_inertial_number = {limit}; allowed: "
                 f"{allowed} up to {value * limit / inertial:.3g} {unit}")
     return problems
+
+
+def _phi_parameter_checks(soil: dict) -> list[str]:
+    """The coefficient the LIGGGHTS loop steps for phi is given and starts inside its bounds."""
+    name = soil["calibrate_phi_with"]
+    if name not in soil:
+        return [f"liggghts_soil.{name}: missing; liggghts_soil.calibrate_phi_with is {name!r}, "
+                f"so the loop starts from it; allowed: a value in liggghts_soil.{name}_min/max "
+                f"= [{soil[name + '_min']}, {soil[name + '_max']}]"]
+    low, high = soil[f"{name}_min"], soil[f"{name}_max"]
+    if not low <= soil[name] <= high:
+        return [f"liggghts_soil.{name}: value {soil[name]} lies outside "
+                f"liggghts_soil.{name}_min/max = [{low}, {high}]; allowed: inside them"]
+    return []
 
 
 def _liggghts_soil_checks(contact_cfg: dict) -> list[str]:

@@ -48,7 +48,8 @@ CHECK_ONLY_KEYS = ("max_inertial_number",)
 # choices left out of the key at their defaults: calibrations made before the choice existed
 # were made that way, and keep their keys
 KEY_NEUTRAL_DEFAULTS = {"converged_when": "estimate", "loading": "axisymmetric",
-                        "calibration_test": "shear_box"}
+                        "calibration_test": "shear_box", "calibrate_phi_with": "friction",
+                        "rolling_friction_min": 0.01, "rolling_friction_max": 1.5}
 CALIBRATIONS = "results/calibrations"
 FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
                 "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",

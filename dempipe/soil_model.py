@@ -87,15 +87,17 @@ def pull_off_context(particles: dict, contact_cfg: dict, model: dict, *, radius:
 
 
 def liggghts_material(contact_cfg: dict, liggghts_soil: dict, micro: dict) -> dict:
-    """The LIGGGHTS soil for calibrated micro-parameters: the friction, and the cohesion scale
-    as a factor on the plasticity depth (a saturated contact's pull-off is proportional to it)."""
+    """The LIGGGHTS soil for calibrated micro-parameters: the coefficient stepped for phi
+    (friction or rolling friction; the other is the config's), and the cohesion scale as a
+    factor on the plasticity depth (a saturated contact's pull-off is proportional to it)."""
     return {
-        "friction": micro["friction"],
+        "friction": micro.get("friction", liggghts_soil["friction"]),
         "plasticity_depth": micro["strength_scale"] * liggghts_soil["plasticity_depth"],
         "adhesion_stiffness_ratio": liggghts_soil["adhesion_stiffness_ratio"],
         "compaction_stress_pa": liggghts_soil["compaction_stress_pa"],
         "rolling_model": liggghts_soil["rolling_model"],
-        "rolling_friction": liggghts_soil.get("rolling_friction", contact_cfg["rolling_resistance"]),
+        "rolling_friction": micro.get("rolling_friction", liggghts_soil.get(
+            "rolling_friction", contact_cfg["rolling_resistance"])),
     }
 
 

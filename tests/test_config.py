@@ -263,6 +263,23 @@ def test_initial_friction_must_lie_inside_the_search_bounds(raw):
         validate_config(raw)
 
 
+def test_the_liggghts_loops_start_coefficient_is_given_and_inside_its_bounds(raw):
+    soil = raw["liggghts_soil"]
+    soil["calibrate_phi_with"] = "rolling_friction"
+    soil.pop("rolling_friction", None)
+    with pytest.raises(ConfigError, match=r"liggghts_soil\.rolling_friction: missing; "
+                                          r"liggghts_soil\.calibrate_phi_with is 'rolling_friction'"):
+        validate_config(raw)
+    soil["rolling_friction"], soil["rolling_friction_max"] = 0.9, 0.8
+    with pytest.raises(ConfigError, match=r"liggghts_soil\.rolling_friction: value 0\.9 lies "
+                                          r"outside liggghts_soil\.rolling_friction_min/max"):
+        validate_config(raw)
+    soil["calibrate_phi_with"] = "rolling"
+    with pytest.raises(ConfigError, match=r"liggghts_soil\.calibrate_phi_with: value 'rolling'.*"
+                                          r"friction.*rolling_friction"):
+        validate_config(raw)
+
+
 @pytest.mark.parametrize("path", ["tools/sweep.stl\nrun 1", "../secret.stl", "/etc/tool.stl",
                                   "tool.exe", "a b.stl", "x/.hidden/y.step"])
 def test_cad_file_path_is_refused_unless_plain(raw, path):

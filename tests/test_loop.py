@@ -15,7 +15,7 @@ from calibration.loop import (Settings, best, converged, loop_ends, propose, sco
                               specimens_for_tolerance)
 
 SETTINGS = Settings(friction_angle_tolerance_deg=1.0, cohesion_tolerance_fraction=0.1,
-                    friction_min=0.05, friction_max=1.5, strength_scale_min=1e-4,
+                    phi_parameter_min=0.05, phi_parameter_max=1.5, strength_scale_min=1e-4,
                     strength_scale_max=1e4)
 
 
@@ -51,7 +51,7 @@ def test_steps_stay_within_limits_and_bounds():
     for before, after in zip(history, history[1:]):
         assert abs(after["friction"] - before["friction"]) <= 0.15 + 1e-12
         assert after["strength_scale"] / before["strength_scale"] <= 5.0 + 1e-9
-        assert SETTINGS.friction_min <= after["friction"] <= SETTINGS.friction_max
+        assert SETTINGS.phi_parameter_min <= after["friction"] <= SETTINGS.phi_parameter_max
 
 
 def test_proposal_moves_each_parameter_the_right_way():
@@ -75,8 +75,9 @@ TABLE2_ROUNDS = [
 
 
 def test_a_change_inside_its_fits_intervals_does_not_bend_the_model():
-    from calibration.loop import INITIAL_JACOBIAN, jacobian
+    from calibration.loop import jacobian
 
+    INITIAL_JACOBIAN = SETTINGS.initial_jacobian()
     # round 0 -> 1: phi -0.22 deg and c -38 Pa, each inside its two fits' intervals
     assert (jacobian(TABLE2_ROUNDS[:2], TABLE2_TARGET, SETTINGS) == INITIAL_JACOBIAN).all()
     # round 1 -> 2: phi +1.04 deg, outside +-1.01 in quadrature, updates the phi row alone
@@ -234,3 +235,38 @@ def test_intervals_as_narrow_as_the_tolerance_but_off_target_are_not_sent_for_mo
     assert "would narrow them" not in text
     assert "about 78 specimens would narrow them to it" in interval_words(False, 78, 18)
     assert interval_words(True, 16, 18) == "lie inside the tolerance"
+
+
+def synthetic_cell(friction, rolling_friction, strength_scale):
+    """A synthetic triaxial cell's soil (not engine results) with the slopes the LIGGGHTS
+    cell showed: phi gains about 11 deg per unit of sliding friction and 30 per unit of
+    rolling friction; c grows with the plasticity-depth factor."""
+    phi = 8.0 + 11.0 * friction + 30.0 * rolling_friction + 1.5 * math.log(strength_scale)
+    return {"friction": friction, "rolling_friction": rolling_friction,
+            "strength_scale": strength_scale, "friction_angle_deg": phi,
+            "cohesion_pa": 6000.0 * strength_scale ** 1.3}
+
+
+def calibrate_cell(settings, rounds=4):
+    """Up to ``rounds`` rounds from friction 0.45, rolling friction 0.9 (phi 40 deg), the
+    stepped coefficient from the proposal, the other kept."""
+    target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
+    history = [synthetic_cell(0.45, 0.9, 1.0)]
+    while not converged(history[-1], target, settings) and len(history) < rounds:
+        micro = {**history[-1], **propose(history, target, settings)}
+        history.append(synthetic_cell(micro["friction"], micro["rolling_friction"],
+                                      micro["strength_scale"]))
+    return history, converged(history[-1], target, settings)
+
+
+def test_the_cell_is_calibrated_by_stepping_its_rolling_friction():
+    from dataclasses import replace
+
+    rolling = replace(SETTINGS, phi_parameter="rolling_friction")
+    history, done = calibrate_cell(rolling)
+    assert done and all(entry["friction"] == 0.45 for entry in history), history
+    assert all(abs(after["rolling_friction"] - before["rolling_friction"]) <= 0.15 + 1e-12
+               for before, after in zip(history, history[1:])), history
+    # stepping sliding friction, 8 deg takes more than four rounds of at most 0.15 each
+    history, done = calibrate_cell(SETTINGS)
+    assert not done and all(entry["rolling_friction"] == 0.9 for entry in history), history

@@ -205,6 +205,20 @@ def test_epsd_rolling_resistance_reaches_every_deck_with_its_own_friction_and_da
         assert "coefficientRollingViscousDamping peratomtypepair 2 0.3 0.0 0.0 0.0" in deck
 
 
+def test_a_cell_calibrated_on_rolling_friction_carries_its_rolling_friction_and_the_configs_friction(quick):
+    soil_cfg = {**quick["liggghts_soil"], "rolling_model": "epsd", "rolling_friction": 0.8,
+                "calibrate_phi_with": "rolling_friction"}
+    model = liggghts_material(quick["contact"], soil_cfg,
+                              {"rolling_friction": 0.55, "strength_scale": 1.2})
+    deck = render("liggghts/triaxial.in.j2", liggghts_triaxial_context(
+        quick["seed"], quick["particles"], quick["contact"], model, quick["triaxial"],
+        quick["fill"], 10000.0))
+    assert "coefficientRollingFriction peratomtypepair 2 0.55 0.0 0.0 0.0" in deck
+    assert f"coefficientFriction peratomtypepair 2 {soil_cfg['friction']!r} 0.0 0.0 0.0" in deck
+    depth = 1.2 * soil_cfg["plasticity_depth"]
+    assert f"coefficientPlasticityDepth peratomtypepair 2 {depth!r}" in deck
+
+
 def test_both_engines_shear_the_same_box(quick):
     box = shear_box_geometry(quick["particles"], quick["shear_box"]["specimen_particles"])
     assert f"side = {box['side']!r}" in shear_box_script(quick, 10000.0)
