@@ -124,17 +124,18 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # 1600-sphere box) read c = 1720 +- 715 Pa, phi = 17.7 +- 3.9 deg in this cell: CDT holds
   # no rolling moment at rest (docs/physics.md, "Calibrating in the cell, measured").
   calibration_test: triaxial
-  # EPSD holds rolling moments. At mu_r 0.7, friction 0.45 and depth 0.02129 the 1200-sphere
-  # cells read c = 6268 +- 1064 Pa, phi = 33.59 +- 2.97 deg; mu_r, not friction, is the cell's
+  # EPSD holds rolling moments. In the cell rolling friction, not sliding friction, is the
   # lever on phi (600-sphere probes: mu_r 0.6 -> 0.8 raised it by 8 deg, friction 0.2 -> 0.45
-  # by 2.7), so mu_r went to 0.62 and the depth x 1.05, placed by hand: round 0 then read
-  # c = 6909 +- 853 Pa, phi = 32.24 +- 2.38 deg (measured, docs/physics.md).
+  # by 2.7; docs/physics.md), so the loop steps it. It starts from the soil the 600-sphere
+  # cells calibrated (mu_r 0.7, depth 0.02129), which the 1200-sphere cells read at
+  # c = 6268 +- 1064 Pa, phi = 33.59 +- 2.97 deg (measured, docs/physics.md).
+  calibrate_phi_with: rolling_friction
   rolling_model: epsd
-  rolling_friction: 0.62
+  rolling_friction: 0.7
   friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.022358474272891696
+  plasticity_depth: 0.021293785021801615
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
   # unloaded before use, the way a soil bin is compacted; 40 kPa is the stress at which this
