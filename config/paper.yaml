@@ -126,16 +126,18 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   calibration_test: triaxial
   # EPSD holds rolling moments. In the cell rolling friction, not sliding friction, is the
   # lever on phi (600-sphere probes: mu_r 0.6 -> 0.8 raised it by 8 deg, friction 0.2 -> 0.45
-  # by 2.7; docs/physics.md), so the loop steps it. It starts from the soil the 600-sphere
-  # cells calibrated (mu_r 0.7, depth 0.02129), which the 1200-sphere cells read at
-  # c = 6268 +- 1064 Pa, phi = 33.59 +- 2.97 deg (measured, docs/physics.md).
+  # by 2.7; docs/physics.md), so the loop steps it. From the soil the 600-sphere cells
+  # calibrated (mu_r 0.7, depth 0.02129: c = 6268 +- 1064 Pa, phi = 33.59 +- 2.97 deg in
+  # 1200-sphere cells) it converged in round 2 at mu_r 0.5631, depth x 1.0967: c = 7260 +-
+  # 1301 Pa, phi = 31.14 +- 3.66 deg (measured, docs/physics.md). It starts there: the
+  # engine is deterministic, so round 0 renders and repeats that round's 18 cells.
   calibrate_phi_with: rolling_friction
   rolling_model: epsd
-  rolling_friction: 0.7
+  rolling_friction: 0.5630699129306528
   friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.021293785021801615
+  plasticity_depth: 0.02335309824807695
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
   # unloaded before use, the way a soil bin is compacted; 40 kPa is the stress at which this

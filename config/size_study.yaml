@@ -112,11 +112,11 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   calibration_test: triaxial
   calibrate_phi_with: rolling_friction
   rolling_model: epsd
-  rolling_friction: 0.7
+  rolling_friction: 0.5630699129306528
   friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.021293785021801615
+  plasticity_depth: 0.02335309824807695
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
   # unloaded before use, the way a soil bin is compacted.
