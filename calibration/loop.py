@@ -33,8 +33,8 @@ import numpy as np
 # dphi/dmu (deg per unit) the search starts from. Sliding friction: about 80 in the box
 # (measured on the YADE model). Rolling friction in the LIGGGHTS cell: 40 in 600-sphere cells
 # (mu_r 0.6 -> 0.8 raised phi by 8 deg) and 17 in 1200-sphere ones (0.7 -> 0.62 lowered it by
-# 1.35 deg; measured, docs/physics.md); the smaller takes the larger first step, which
-# MAX_STEP bounds.
+# 1.35 deg, with a plasticity depth x 1.05 that raises phi too; measured, docs/physics.md);
+# the smaller takes the larger first step, which MAX_STEP bounds.
 INITIAL_PHI_SLOPE = {"friction": 80.0, "rolling_friction": 20.0}
 MAX_STEP = np.array([0.15, math.log(5.0)])
 
