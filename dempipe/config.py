@@ -271,11 +271,16 @@ def _phi_parameter_checks(soil: dict) -> list[str]:
         return [f"liggghts_soil.{name}: missing; liggghts_soil.calibrate_phi_with is {name!r}, "
                 f"so the loop starts from it; allowed: a value in liggghts_soil.{name}_min/max "
                 f"= [{soil[name + '_min']}, {soil[name + '_max']}]"]
-    low, high = soil[f"{name}_min"], soil[f"{name}_max"]
-    if not low <= soil[name] <= high:
-        return [f"liggghts_soil.{name}: value {soil[name]} lies outside "
-                f"liggghts_soil.{name}_min/max = [{low}, {high}]; allowed: inside them"]
-    return []
+    return _outside_bounds(f"liggghts_soil.{name}", soil[name], f"liggghts_soil.{name}",
+                           soil[f"{name}_min"], soil[f"{name}_max"])
+
+
+def _outside_bounds(key: str, value: float, bounds: str, low: float, high: float) -> list[str]:
+    """The problem of a loop's starting value outside its search bounds ``bounds``_min/max."""
+    if low <= value <= high:
+        return []
+    return [f"{key}: value {value} lies outside {bounds}_min/max = [{low}, {high}]; "
+            "allowed: inside them"]
 
 
 def _liggghts_soil_checks(contact_cfg: dict) -> list[str]:
@@ -310,15 +315,13 @@ def _calibration_checks(calibration: dict, contact_cfg: dict) -> list[str]:
     start = calibration.get("start")
     friction_key, friction = (("calibration.start.friction", start["friction"]) if start
                               else ("contact.friction", contact_cfg["friction"]))
-    low, high = calibration["friction_min"], calibration["friction_max"]
-    if not low <= friction <= high:
-        problems.append(f"{friction_key}: value {friction} lies outside "
-                        f"calibration.friction_min/max = [{low}, {high}]; allowed: inside them")
-    low, high = calibration["bond_strength_scale_min"], calibration["bond_strength_scale_max"]
-    if start and not low <= start["strength_scale"] <= high:
-        problems.append(f"calibration.start.strength_scale: value {start['strength_scale']} lies "
-                        f"outside calibration.bond_strength_scale_min/max = [{low}, {high}]; "
-                        "allowed: inside them")
+    problems += _outside_bounds(friction_key, friction, "calibration.friction",
+                                calibration["friction_min"], calibration["friction_max"])
+    if start:
+        problems += _outside_bounds("calibration.start.strength_scale", start["strength_scale"],
+                                    "calibration.bond_strength_scale",
+                                    calibration["bond_strength_scale_min"],
+                                    calibration["bond_strength_scale_max"])
     return problems
 
 
