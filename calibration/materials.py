@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+from calibration.loop import INITIAL_PHI_SLOPE
 from dempipe import contact
 from dempipe.atomic import read_json
 
 
-# the coefficients a calibration can step for phi (calibration.loop.INITIAL_PHI_SLOPE's keys)
-# and the cohesion factor: the micro-parameters an iteration records
-MICRO_KEYS = ("friction", "rolling_friction", "strength_scale")
+# the coefficients a calibration can step for phi and the cohesion factor: the
+# micro-parameters an iteration records
+MICRO_KEYS = (*INITIAL_PHI_SLOPE, "strength_scale")
 
 
 def initial_micro(section: dict, phi_parameter: str = "friction") -> dict:
