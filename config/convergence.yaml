@@ -56,7 +56,7 @@ fill:
 
 triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one between
   specimen_particles: 600
-  liggghts_specimen_particles: 1200  # as config/paper.yaml
+  liggghts_specimen_particles: 2400  # as config/paper.yaml
   confining_pressures_pa: [1000, 4000, 10000]
   strain_rate_1_s: 0.009          # as config/paper.yaml
   rate_with_pressure: equal_inertial_number
@@ -91,11 +91,11 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   calibration_test: triaxial
   calibrate_phi_with: rolling_friction
   rolling_model: epsd
-  rolling_friction: 0.5630699129306528
+  rolling_friction: 0.4813674387249719
   friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.02335309824807695
+  plasticity_depth: 0.025837832895812467
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
   # unloaded before use, the way a soil bin is compacted.

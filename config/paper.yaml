@@ -54,11 +54,11 @@ fill:
 
 triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one between
   specimen_particles: 600
-  # The LIGGGHTS cell: on the bin's soil c fell by -1782, -1221 and -276 Pa at the doublings
-  # 300 -> 2400 (six seeds a stress; the last +- 1233 Pa, inside the 706-Pa tolerance in
-  # estimate), phi rose +0.59, +1.14 and +1.50 +- 3.42 deg, none resolved (docs/physics.md).
-  # 1200 is the smallest cell c is settled in; 2400 would cost twice its engine time.
-  liggghts_specimen_particles: 1200
+  # The LIGGGHTS cell: on the soil 1200-sphere cells calibrated, doubling 1200 moved c by
+  # -878 +- 1529 Pa and phi by +2.49 +- 4.28 deg, doubling 2400 by -417 +- 939 Pa and -0.44
+  # +- 2.63 deg (six seeds a stress; tolerance 706 Pa and 1 deg; docs/physics.md): 2400 is the
+  # smallest representative cell. It costs twice 1200's engine time.
+  liggghts_specimen_particles: 2400
   confining_pressures_pa: [1000, 4000, 10000]
   # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3); 4 and 10 kPa
   # load at 2 and 3.16 times the rate, the same inertial number, in 0.53 and 0.34 of the
@@ -127,17 +127,19 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # EPSD holds rolling moments. In the cell rolling friction, not sliding friction, is the
   # lever on phi (600-sphere probes: mu_r 0.6 -> 0.8 raised it by 8 deg, friction 0.2 -> 0.45
   # by 2.7; docs/physics.md), so the loop steps it. From the soil the 600-sphere cells
-  # calibrated (mu_r 0.7, depth 0.02129: c = 6268 +- 1064 Pa, phi = 33.59 +- 2.97 deg in
-  # 1200-sphere cells) it converged in round 2 at mu_r 0.5631, depth x 1.0967: c = 7260 +-
-  # 1301 Pa, phi = 31.14 +- 3.66 deg (measured, docs/physics.md). It starts there: the
-  # engine is deterministic, so round 0 renders and repeats that round's 18 cells.
+  # calibrated (mu_r 0.7, depth 0.02129) it converged in 1200-sphere cells in round 2 at
+  # mu_r 0.5631, depth 0.02335 (c = 7260 +- 1301 Pa, phi = 31.14 +- 3.66 deg); in 2400-sphere
+  # cells that soil read c = 6382 +- 802 Pa, phi = 33.63 +- 2.23 deg, and the loop converged in
+  # round 1 at mu_r 0.4814, depth x 1.1064: c = 7038 +- 659 Pa, phi = 32.55 +- 1.81 deg
+  # (measured, docs/physics.md). It starts there: the engine is deterministic, so round 0
+  # renders and repeats that round's 18 cells.
   calibrate_phi_with: rolling_friction
   rolling_model: epsd
-  rolling_friction: 0.5630699129306528
+  rolling_friction: 0.4813674387249719
   friction: 0.45
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
-  plasticity_depth: 0.02335309824807695
+  plasticity_depth: 0.025837832895812467
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
   # unloaded before use, the way a soil bin is compacted; 40 kPa is the stress at which this

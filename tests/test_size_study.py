@@ -26,16 +26,16 @@ def test_the_configs_own_size_shares_its_runs_with_the_calibration(config):
     own = specimens(config, "yade_triaxial")
     assert "sigma3_pa~1000/seed~6" in own and len(own) == 3 * 6
     assert specimens(config, "yade_triaxial", 600) == own
-    # the LIGGGHTS cell's own count is twice YADE's (triaxial.liggghts_specimen_particles)
-    assert specimens(config, "liggghts_triaxial", 1200) == specimens(config, "liggghts_triaxial")
-    doubled = specimens(config, "liggghts_triaxial", 2400)
-    assert "particles~2400/sigma3_pa~10000/seed~6" in doubled
-    assert {v["particles"] for v in doubled.values()} == {2400}
+    # the LIGGGHTS cell's own count is four times YADE's (triaxial.liggghts_specimen_particles)
+    assert specimens(config, "liggghts_triaxial", 2400) == specimens(config, "liggghts_triaxial")
+    doubled = specimens(config, "liggghts_triaxial", 4800)
+    assert "particles~4800/sigma3_pa~10000/seed~6" in doubled
+    assert {v["particles"] for v in doubled.values()} == {4800}
 
 
 def test_counts_are_multiples_of_each_tests_specimen(config):
     assert particle_counts(config, "yade_triaxial") == [300, 600, 1200]
-    assert particle_counts(config, "liggghts_triaxial") == [600, 1200, 2400]
+    assert particle_counts(config, "liggghts_triaxial") == [1200, 2400, 4800]
     # the config leaves the YADE box out of its study, and calibrates LIGGGHTS in the cell
     assert particle_counts(config, "yade_shear_box") == []
     assert particle_counts(config, "liggghts_shear_box") == []
