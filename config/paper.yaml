@@ -57,7 +57,7 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # The LIGGGHTS cell: on the soil 1200-sphere cells calibrated, doubling 1200 moved c by
   # -878 +- 1529 Pa and phi by +2.49 +- 4.28 deg, doubling 2400 by -417 +- 939 Pa and -0.44
   # +- 2.63 deg (six seeds a stress; tolerance 706 Pa and 1 deg; docs/physics.md): 2400 is the
-  # smallest representative cell. It costs twice 1200's engine time.
+  # smallest representative cell. It costs twice 1200's engine time (2915 s a round, 1466 s).
   liggghts_specimen_particles: 2400
   confining_pressures_pa: [1000, 4000, 10000]
   # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3); 4 and 10 kPa
