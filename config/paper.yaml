@@ -167,9 +167,10 @@ study:                            # Figs. 12-14: rake x speed at 20 cm; Fig. 11:
     rake_deg: 15
     speed_m_s: 3.6
     depth_m: 0.12
-    # a fourth bed for this pass alone: on three its 95 % interval was 14 % of its mean
-    # (2.43 +- 0.34 kN), on four 9.3 % (2.38 +- 0.22 kN), measured
-    replicates: 4
+    # two more beds for this pass alone: on the soil shipped here its 95 % interval was
+    # 11.1 % of its mean on four beds (9.33 +- 1.03 kN) and 8.1 % on five (9.44 +- 0.76 kN),
+    # measured at 9065a47
+    replicates: 5
   # three settled beds (packing seeds 1, 2, 3): every pass runs on each; rake angles are
   # compared on the same bed (paired differences)
   replicates: 3

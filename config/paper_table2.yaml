@@ -138,7 +138,7 @@ study:                            # Figs. 12-14: rake x speed at 20 cm; Fig. 11:
     rake_deg: 15
     speed_m_s: 3.6
     depth_m: 0.12
-    replicates: 4                 # as config/paper.yaml
+    replicates: 5                 # as config/paper.yaml
   replicates: 3                   # as config/paper.yaml: packing seeds 1, 2, 3
 
 passes:
