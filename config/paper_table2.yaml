@@ -138,7 +138,9 @@ study:                            # Figs. 12-14: rake x speed at 20 cm; Fig. 11:
     rake_deg: 15
     speed_m_s: 3.6
     depth_m: 0.12
-    replicates: 5                 # as config/paper.yaml
+    # four beds, not the paper config's five: on four its interval was already 6.4 % of its
+    # mean (1.87 +- 0.12 kN, measured at 16d789b)
+    replicates: 4
   replicates: 3                   # as config/paper.yaml: packing seeds 1, 2, 3
 
 passes:
