@@ -9,6 +9,7 @@ from dempipe.atomic import read_json, read_table, write_csv, write_json
 from dempipe.plan import CALIBRATION_TEMPLATES
 from dempipe.specimen_size import loading_rate
 from dempipe.stage import prepare_and_run, render_input
+from dempipe.virtual_tests import YADE_STOP
 
 CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma2_pa", "sigma3_pa", "deviator_pa",
                  "volumetric_strain", "porosity", "intact_bonds", "unbalanced_force")
@@ -27,6 +28,8 @@ def triaxial_context(seed: int, particles: dict, material: dict, triaxial: dict,
         "strain_rate": loading_rate(triaxial["strain_rate_1_s"], triaxial["rate_with_pressure"],
                                     confining_pressure_pa, triaxial["confining_pressures_pa"]),
         "max_strain": triaxial["max_axial_strain"],
+        # None: the test runs to max_strain
+        "stop_drop": triaxial.get(YADE_STOP),
         "timestep_safety": triaxial["timestep_safety"],
         "consolidation_friction": triaxial["consolidation_friction"],
         "record_every": 200,
@@ -43,17 +46,15 @@ def read_curve(path) -> pd.DataFrame:
     return read_table(path, CURVE_COLUMNS, "triaxial curve")
 
 
-def summarise_curve(curve: pd.DataFrame, residual_fraction: float = 0.1) -> dict:
-    """Peak sigma1 and its strain; residual strength as the mean over the last strain fraction."""
+def summarise_curve(curve: pd.DataFrame) -> dict:
+    """Peak sigma1 and its strain, and where loading ended."""
     peak = curve.sigma1_pa.idxmax()
-    last = curve.axial_strain >= curve.axial_strain.max() * (1 - residual_fraction)
     return {
         "sigma3_pa": float(curve.sigma3_pa.mean()),
         "peak_sigma1_pa": float(curve.sigma1_pa[peak]),
         "peak_sigma2_pa": float(curve.sigma2_pa[peak]),
         "peak_axial_strain": float(curve.axial_strain[peak]),
         "peak_deviator_pa": float(curve.deviator_pa[peak]),
-        "residual_sigma1_pa": float(curve.sigma1_pa[last].mean()),
         "max_axial_strain": float(curve.axial_strain.max()),
         # a peak at the end of loading is a strength still rising: the test stopped too soon
         "peak_at_end": bool(curve.axial_strain[peak] >= 0.98 * curve.axial_strain.max()),

@@ -63,6 +63,9 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # the starting soil peaked at 1.6-8 % strain at these stresses, and one specimen of 27 was
   # still hardening at 10 % (size study, measured): the test goes on to 15 %
   max_axial_strain: 0.15
+  # YADE's specimen stops once sigma1 has fallen 20 % below its peak, as ASTM D4767 allows
+  # (the LIGGGHTS cell runs on to 15 %)
+  yade_stop_after_drop: 0.2
   boundary: periodic              # as config/paper.yaml
   consolidation_friction: 0.1
 

@@ -46,6 +46,9 @@ triaxial:
   confining_pressures_pa: [10000, 40000]
   strain_rate_1_s: 0.025
   max_axial_strain: 0.15
+  # YADE's specimen stops once sigma1 has fallen 20 % below its peak, as ASTM D4767 allows
+  # (the LIGGGHTS cell runs on to 15 %)
+  yade_stop_after_drop: 0.2
   boundary: periodic              # as config/quick.yaml
   consolidation_friction: 0.1
 

@@ -69,6 +69,9 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # the starting soil peaked at 1.6-8 % strain at these stresses, and one specimen of 27 was
   # still hardening at 10 % (size study, measured): the test goes on to 15 %
   max_axial_strain: 0.15
+  # YADE's specimen stops once sigma1 has fallen 20 % below its peak, as ASTM D4767 allows
+  # (the LIGGGHTS cell runs on to 15 %)
+  yade_stop_after_drop: 0.2
   # A periodic cell: no wall layer, so the specimen is the packing's interior. Consolidated
   # with friction 0.1 it holds the bed's porosity, 1 - 1850/3080 = 0.40 (measured 0.396 at
   # 1 kPa, 0.405 at 10 kPa; frictionless it packs to 0.36, between walls to 0.42).

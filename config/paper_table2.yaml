@@ -65,6 +65,9 @@ triaxial:
   strain_rate_1_s: 0.009          # as config/paper.yaml
   rate_with_pressure: equal_inertial_number
   max_axial_strain: 0.15
+  # YADE's specimen stops once sigma1 has fallen 20 % below its peak, as ASTM D4767 allows
+  # (the LIGGGHTS cell runs on to 15 %)
+  yade_stop_after_drop: 0.2
   boundary: periodic              # as config/paper.yaml: the bed's porosity, no wall layer
   consolidation_friction: 0.1
 

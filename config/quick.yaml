@@ -46,6 +46,9 @@ triaxial:
   confining_pressures_pa: [10000, 40000]
   strain_rate_1_s: 0.025
   max_axial_strain: 0.15
+  # YADE's specimen stops once sigma1 has fallen 20 % below its peak, as ASTM D4767 allows
+  # (the LIGGGHTS cell runs on to 15 %)
+  yade_stop_after_drop: 0.2
   # a periodic cell at friction 0.1 while consolidated, as config/paper.yaml (porosity
   # 0.39 measured; frictionless between walls 150 spheres hold 0.44, much of it the wall
   # layer)

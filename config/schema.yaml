@@ -177,6 +177,17 @@ properties:
         enum: [constant, equal_inertial_number]
         default: constant
       max_axial_strain: {type: number, minimum: 0.001, maximum: 0.5, description: Loading ends at this axial strain.}
+      yade_stop_after_drop:
+        description: >-
+          YADE's specimen stops loading before max_axial_strain once sigma1, read at every
+          record, has fallen this fraction below its peak so far (ASTM D4767 allows 0.2).
+          Without it, loading runs to max_axial_strain. The LIGGGHTS cell always does: its
+          stress swings from record to record and its peak is read from a moving mean over
+          a tenth of the records (a 20 % drop of the raw stress stopped it on a swing,
+          measured), so the rule is no part of its calibration's key.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.9
       max_inertial_number:
         description: Largest inertial number rate*d*sqrt(rho/sigma3) accepted as quasi-static.
         type: number

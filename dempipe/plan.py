@@ -21,8 +21,8 @@ from dempipe.naming import run_name
 from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
-from dempipe.virtual_tests import (CELL_PARTICLES, TESTS, calibration_test, size_study_tests,
-                                   section_of)
+from dempipe.virtual_tests import (CELL_PARTICLES, TESTS, YADE_STOP, calibration_test,
+                                   section_of, size_study_tests)
 
 ENGINES = ("yade", "liggghts")
 # the file a finished specimen of each virtual test leaves
@@ -103,7 +103,8 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
         if not isinstance(values, dict):
             return values
         left_out = CHECK_ONLY_KEYS + {("liggghts", "calibration"): YADE_LOOP_KEYS,
-                                      ("yade", "triaxial"): (CELL_PARTICLES,)}.get((engine, section), ())
+                                      ("yade", "triaxial"): (CELL_PARTICLES,),
+                                      ("liggghts", "triaxial"): (YADE_STOP,)}.get((engine, section), ())
         return {key: value for key, value in values.items()
                 if key not in left_out and KEY_NEUTRAL_DEFAULTS.get(key, ()) != value}
 

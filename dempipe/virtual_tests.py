@@ -13,6 +13,8 @@ TESTS = {
 # the triaxial section's own count for the LIGGGHTS cell, when its soil needs a larger cell
 # than YADE's bonded specimen
 CELL_PARTICLES = "liggghts_specimen_particles"
+# the triaxial section's end of loading past the peak, which YADE's specimen alone applies
+YADE_STOP = "yade_stop_after_drop"
 
 
 def section_of(config: dict, test: str) -> dict:

@@ -24,6 +24,7 @@ from dempipe.geometry import SweepGeometry
 from dempipe.runner import EngineError
 from dempipe.soil_model import liggghts_material, pull_off_context
 from dempipe.stage import render_input, run_input
+from dempipe.virtual_tests import YADE_STOP
 from meshes.tool import make_sweep, place_tool
 from soil_bin.bed import settle_bed, write_soil_material
 from soil_bin.contexts import pass_context
@@ -129,9 +130,17 @@ def run_triaxial_script(config: dict, material: dict, pressure: float, folder) -
                      seed=config["seed"], time_limit_s=300)
 
 
+def run_to_the_end(config: dict) -> dict:
+    """A config whose YADE specimen loads to max_axial_strain, past its peak."""
+    out = small(config)
+    out["triaxial"].pop(YADE_STOP, None)
+    return out
+
+
 @pytest.fixture(scope="module", params=["walls", "periodic"])
 def triaxial_runs(request, tmp_path_factory, quick, bonded_material):
-    config = small(quick, triaxial={"max_axial_strain": 0.06, "boundary": request.param})
+    config = run_to_the_end(small(quick, triaxial={"max_axial_strain": 0.06,
+                                                   "boundary": request.param}))
     runs = {}
     for pressure in config["triaxial"]["confining_pressures_pa"]:
         folder = tmp_path_factory.mktemp(f"triaxial_{request.param}{pressure:g}")
@@ -148,6 +157,30 @@ def test_axial_stress_rises_under_compression_at_constant_confinement(triaxial_r
         assert curve.sigma1_pa.max() > 1.5 * pressure
         assert curve.axial_strain.max() >= 0.06
         assert record["reported"]["inertial_number"] <= 1e-3
+
+
+def test_loading_stops_past_the_peak_and_leaves_the_peak_as_it_was(tmp_path, quick,
+                                                                   bonded_material):
+    # The same specimen loaded to 15 % and stopped once sigma1 has fallen 20 % below its peak:
+    # the engine is deterministic, so the stopped curve is the full one cut short, and its
+    # peak the same. Measured here: the peak at 1.0 % strain, the stop at 1.5 %, in 5201
+    # loading steps against 56601.
+    pressure = quick["triaxial"]["confining_pressures_pa"][0]
+    drop = quick["triaxial"][YADE_STOP]
+    records, curves = {}, {}
+    for name, config in (("full", run_to_the_end(quick)), ("stopped", quick)):
+        records[name] = run_triaxial_script(config, bonded_material, pressure, tmp_path / name)
+        curves[name] = read_curve(tmp_path / name / "curve.csv")
+    full, stopped = (summarise_curve(curves[k]) for k in ("full", "stopped"))
+    assert stopped["peak_sigma1_pa"] == full["peak_sigma1_pa"]
+    assert full["max_axial_strain"] >= quick["triaxial"]["max_axial_strain"]
+    assert stopped["max_axial_strain"] < 0.5 * full["max_axial_strain"]
+    # it stopped at the first record that had fallen that far
+    sigma1 = curves["stopped"].sigma1_pa
+    below = sigma1 <= (1 - drop) * sigma1.cummax()
+    assert below.iloc[-1] and not below.iloc[:-1].any()
+    assert (records["stopped"]["reported"]["loading_steps"]
+            < 0.5 * records["full"]["reported"]["loading_steps"])
 
 
 def test_bonds_form_after_consolidation_and_break_under_loading(triaxial_runs):

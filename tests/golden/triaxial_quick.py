@@ -14,6 +14,8 @@ CLASS_COUNTS = [123, 27, ]
 SIGMA3 = 10000.0
 STRAIN_RATE = 0.025
 MAX_STRAIN = 0.15
+# Loading ends past the peak once sigma1 has fallen this fraction below it (None: never).
+STOP_DROP = 0.2
 DENSITY = 3080
 RECORD_EVERY = 200
 
@@ -164,6 +166,12 @@ mean_diameter = 2 * sum(b.shape.radius for b in spheres) / len(spheres)
 print("DEMPIPE inertial_number %.6g" % (STRAIN_RATE * mean_diameter * math.sqrt(DENSITY / SIGMA3)))
 
 rows = []
+peak = {"sigma1": -math.inf}
+
+
+def past_peak(s1):
+    peak["sigma1"] = max(peak["sigma1"], s1)
+    return STOP_DROP is not None and s1 <= (1 - STOP_DROP) * peak["sigma1"]
 
 
 def record():
@@ -174,7 +182,7 @@ def record():
     rows.append((strain, s1, s2, s3, s1 - s3, volumetric, porosity(), len(bonded_pairs()),
                  unbalancedForce()))
     print("DEMPIPE progress %.4f %d" % (min(1.0, strain / MAX_STRAIN), O.iter))
-    if strain >= MAX_STRAIN:
+    if past_peak(s1) or strain >= MAX_STRAIN:
         O.pause()
 
 
