@@ -119,6 +119,10 @@ calibration:
   # seeds 4-6 scatter more than 1-3 did, so three understated the scatter. The 1600-sphere
   # box with six: +- 452 Pa, +- 2.63 deg.
   specimens_per_stress: 6
+  # YADE's calibration takes 16 a stress: its specimens now stop once past their peak (18 ran
+  # in 322 s of engine time, against 992 s before), so 48 cost about what 18 did, and the fit
+  # through them narrows (at 84 specimens c's interval lay inside the tolerance)
+  yade_specimens_per_stress: 16
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
   # Calibrated in the target's own test, the periodic triaxial cell of the `triaxial` section

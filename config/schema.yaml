@@ -347,6 +347,14 @@ properties:
         minimum: 1
         maximum: 100
         default: 3
+      yade_specimens_per_stress:
+        description: >-
+          The YADE calibration's own specimens per stress, where it takes more than the
+          LIGGGHTS one (specimens_per_stress otherwise); no part of the LIGGGHTS key. The size
+          study and the checks keep specimens_per_stress.
+        type: integer
+        minimum: 1
+        maximum: 100
       converged_when:
         description: >-
           When an iteration counts as converged and the loop stops. estimate: its c and phi

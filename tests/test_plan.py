@@ -8,7 +8,7 @@ import re
 import pytest
 
 from dempipe.config import validate_config
-from dempipe.plan import CALIBRATION_TEMPLATES, FIGURE, PROVENANCE, Plan, prefixed
+from dempipe.plan import CALIBRATION_TEMPLATES, ENGINES, FIGURE, PROVENANCE, Plan, prefixed
 
 
 @pytest.fixture
@@ -210,6 +210,24 @@ def test_the_liggghts_cell_can_be_larger_than_yades_specimen_and_keys_only_its_c
     # another LIGGGHTS calibration; the YADE one is untouched
     assert plan.calibration_key("liggghts") != same.calibration_key("liggghts")
     assert plan.calibration_key("yade") == same.calibration_key("yade")
+
+
+def test_yades_calibration_can_take_more_specimens_and_keys_only_its_own(quick_raw):
+    quick_raw["liggghts_soil"]["calibration_test"] = "triaxial"
+    quick_raw["size_study"] = {"particle_factors": [1, 2], "tests": ["yade_triaxial"]}
+    same = plan_of(copy.deepcopy(quick_raw))
+    shared = quick_raw["calibration"]["specimens_per_stress"]
+    quick_raw["calibration"]["yade_specimens_per_stress"] = shared + 4
+    plan = plan_of(quick_raw)
+    pressures = len(quick_raw["triaxial"]["confining_pressures_pa"])
+    seeds = {engine: {i["seed"] for i in plan.specimens[engine].values()} for engine in ENGINES}
+    assert len(plan.specimens["yade"]) == (shared + 4) * pressures
+    assert seeds["liggghts"] < seeds["yade"] and len(seeds["liggghts"]) == shared
+    # the LIGGGHTS check and the size study keep the shared count
+    assert plan.liggghts_triaxial_runs == same.liggghts_triaxial_runs
+    assert plan.size_specimens == same.size_specimens
+    assert plan.calibration_key("yade") != same.calibration_key("yade")
+    assert plan.calibration_key("liggghts") == same.calibration_key("liggghts")
 
 
 def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
