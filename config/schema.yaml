@@ -180,7 +180,10 @@ properties:
       yade_stop_after_drop:
         description: >-
           YADE's specimen stops loading before max_axial_strain once sigma1, read at every
-          record, has fallen this fraction below its peak so far (ASTM D4767 allows 0.2).
+          record, has fallen this fraction below its peak so far. ASTM D4767 allows a stop at
+          a 0.2 fall of the deviator; a fall of sigma1 is a larger fall of the deviator, so
+          this stops no sooner, and cannot fire at the start of loading, where sigma1 is
+          sigma3.
           Without it, loading runs to max_axial_strain. The LIGGGHTS cell always does: its
           stress swings from record to record and its peak is read from a moving mean over
           a tenth of the records (a 20 % drop of the raw stress stopped it on a swing,
