@@ -246,7 +246,7 @@ class Plan:
         calibrated in the cell, seeds its calibration did not use."""
         first = self.cfg["seed"]
         if self.calibration_tests["liggghts"] == "liggghts_triaxial":
-            first += self.cfg["calibration"]["specimens_per_stress"]
+            first += calibration_specimens(self.cfg, "liggghts")
         seeds = range(first, first + self.cfg["liggghts_triaxial"]["specimens_per_stress"])
         return {f"{name}/{run_name(seed=seed)}": {"stress": pressure, "seed": seed}
                 for name, pressure in self.pressures.items() for seed in seeds}
