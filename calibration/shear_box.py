@@ -21,11 +21,14 @@ from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks
                                 soil_model_context, timestep)
 from dempipe.specimen_size import loading_rate, shear_box_geometry
 from dempipe.stage import prepare_and_run, render_input
+from dempipe.virtual_tests import YADE_STOP
 from meshes.surface import grid_quad, write_stl
 
 SHEAR_COLUMNS = ("shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_displacement_m")
-# edge_tau_pa: the part of tau the YADE frames' edges carry (templates/yade/shear_box.py.j2)
-YADE_COLUMNS = SHEAR_COLUMNS + ("intact_bonds", "edge_tau_pa")
+# edge_tau_pa: the part of tau the YADE frames' edges carry (templates/yade/shear_box.py.j2);
+# travel_fraction: the displacement over the test's limit, which a box stopped past its peak
+# ends short of
+YADE_COLUMNS = SHEAR_COLUMNS + ("intact_bonds", "edge_tau_pa", "travel_fraction")
 LIGGGHTS_COLUMNS = SHEAR_COLUMNS + ("contacts",)
 
 
@@ -45,6 +48,7 @@ def shear_box_context(seed: int, particles: dict, material: dict, shear_box: dic
         "normal_stress": normal_stress_pa,
         "shear_velocity": shear_velocity(shear_box, normal_stress_pa),
         "max_displacement_fraction": shear_box["max_shear_displacement"],
+        "stop_drop": shear_box.get(YADE_STOP),
         "consolidation_friction": triaxial["consolidation_friction"],
         "timestep_safety": triaxial["timestep_safety"],
         "record_every": 200,
@@ -270,18 +274,22 @@ def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float,
     (``STRENGTH_WINDOW``), the normal stress acting then, and where the peak came.
     ``peak_at_end``: the smoothed curve has no peak before the test's limit displacement,
     so the largest stress is the one at the limit: failure read at a stated displacement,
-    the usual rule when a test shows no peak."""
+    the usual rule when a test shows no peak. The limit is the curve's last record, or where
+    the curve gives its ``travel_fraction``, the travel that fraction is of (a YADE box
+    stopped past its peak ends short of it)."""
     read = moving_mean(curve[[c for c in ("tau_pa", "normal_stress_pa", "edge_tau_pa")
                                if c in curve]], window_fraction)
     peak = read.tau_pa.idxmax()
     displacement = curve.shear_displacement_m
+    travel = (curve.travel_fraction if "travel_fraction" in curve
+              else displacement / float(displacement.max()))
     summary = {
         "applied_normal_stress_pa": applied_normal_stress,
         "peak_tau_pa": float(read.tau_pa[peak]),
         "normal_stress_at_peak_pa": float(read.normal_stress_pa[peak]),
         "shear_displacement_at_peak_m": float(displacement[peak]),
-        "peak_at_end": bool(displacement[moving_mean(curve.tau_pa, NO_PEAK_SMOOTHING).idxmax()]
-                              >= (1.0 - NO_PEAK_END) * float(displacement.max())),
+        "peak_at_end": bool(travel[moving_mean(curve.tau_pa, NO_PEAK_SMOOTHING).idxmax()]
+                              >= 1.0 - NO_PEAK_END),
         "max_normal_displacement_m": float(curve.normal_displacement_m.max()),
     }
     if "intact_bonds" in curve:

@@ -75,6 +75,8 @@ shear_box:                        # as config/paper.yaml
   shear_velocity_m_s: 0.00426     # as config/paper.yaml: I = 1.0e-3 at every stress
   speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
+  # YADE's box stops once tau has fallen 20 % below its peak (the LIGGGHTS box shears on)
+  yade_stop_after_drop: 0.2
 
 calibration:
   target:

@@ -60,6 +60,8 @@ shear_box:
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.02
   max_shear_displacement: 0.1
+  # YADE's box stops once tau has fallen 20 % below its peak (the LIGGGHTS box shears on)
+  yade_stop_after_drop: 0.2
   max_inertial_number: 1.0e-2   # as config/quick.yaml
 
 calibration:

@@ -94,6 +94,8 @@ shear_box:
   shear_velocity_m_s: 0.00426
   speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
+  # YADE's box stops once tau has fallen 20 % below its peak (the LIGGGHTS box shears on)
+  yade_stop_after_drop: 0.2
   max_inertial_number: 1.0e-3
 
 calibration:

@@ -77,6 +77,8 @@ shear_box:
   shear_velocity_m_s: 0.00426     # as config/paper.yaml: I = 1.0e-3 at 1 kPa
   speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
+  # YADE's box stops once tau has fallen 20 % below its peak (the LIGGGHTS box shears on)
+  yade_stop_after_drop: 0.2
   # At 0.01 m/s at every stress (I = 2.3e-3 at 1 kPa) this calibration had converged from
   # friction 0.313, depth 0.00085 (c = 717 +- 159 Pa, phi = 32.82 +- 0.93 deg); at these
   # speeds, from there, it did not in four rounds (docs/physics.md, "The paper's case,

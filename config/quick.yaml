@@ -62,6 +62,8 @@ shear_box:
   normal_stresses_pa: [1000, 4000, 10000]
   shear_velocity_m_s: 0.02
   max_shear_displacement: 0.1
+  # YADE's box stops once tau has fallen 20 % below its peak (the LIGGGHTS box shears on)
+  yade_stop_after_drop: 0.2
   # a fast test, not quasi-static: I = 8.6e-3 at 1 kPa (0.02 m/s over a 0.26 m specimen)
   max_inertial_number: 1.0e-2
   # The proportional lid: with the PI lid this 300-sphere box read phi = 24.8-40.0 deg at

@@ -269,6 +269,17 @@ properties:
         type: number
         minimum: 0.01
         maximum: 0.3
+      yade_stop_after_drop:
+        description: >-
+          YADE's box stops shearing before max_shear_displacement once tau, read at every
+          record, has fallen this fraction below its peak so far, a peak above a tenth of the
+          normal stress (shear starts near zero, where a fall means nothing). Without it,
+          shearing runs to max_shear_displacement. The LIGGGHTS box always does: its peak is
+          read from a moving mean over a tenth of the records, which an early end would
+          change, so the rule is no part of its calibration's key.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.9
       lid_servo:
         description: >-
           How the LIGGGHTS lid holds the normal force while the specimen shears: pi, a

@@ -85,6 +85,8 @@ shear_box:
   shear_velocity_m_s: 0.00426
   speed_with_stress: equal_inertial_number
   max_shear_displacement: 0.12
+  # YADE's box stops once tau has fallen 20 % below its peak (the LIGGGHTS box shears on)
+  yade_stop_after_drop: 0.2
   # config/paper.yaml's limit is 1e-3; the half box, 0.79 times as high, shears at
   # I = 1.26e-3 at 1 kPa at the same speed, and the study keeps the speed
   max_inertial_number: 1.3e-3

@@ -115,7 +115,8 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
             return values
         left_out = CHECK_ONLY_KEYS + {("liggghts", "calibration"): YADE_LOOP_KEYS,
                                       ("yade", "triaxial"): (CELL_PARTICLES,),
-                                      ("liggghts", "triaxial"): (YADE_STOP,)}.get((engine, section), ())
+                                      ("liggghts", "triaxial"): (YADE_STOP,),
+                                      ("liggghts", "shear_box"): (YADE_STOP,)}.get((engine, section), ())
         return {key: value for key, value in values.items()
                 if key not in left_out and KEY_NEUTRAL_DEFAULTS.get(key, ()) != value}
 

@@ -17,7 +17,7 @@ import re
 from pathlib import Path
 
 import jinja2
-import jinja2.meta
+from jinja2 import nodes
 
 from dempipe.atomic import write_text
 
@@ -80,10 +80,26 @@ def sha256_text(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
+def _referenced(env: jinja2.Environment, source: str) -> list[str]:
+    """The templates a template's includes and imports may name. A name built while
+    rendering may be any template with its constant ends (``"yade/triaxial_" ~ boundary ~
+    ".py.j2"``: those of yade/ that start ``triaxial_``)."""
+    names = []
+    for node in env.parse(source).find_all((nodes.Extends, nodes.Include, nodes.Import,
+                                            nodes.FromImport)):
+        name = node.template
+        if isinstance(name, nodes.Const):
+            names.append(name.value)
+            continue
+        parts = name.nodes if isinstance(name, nodes.Concat) else [name]
+        ends = [part.value if isinstance(part, nodes.Const) else "" for part in (parts[0], parts[-1])]
+        names += [other for other in env.list_templates()
+                  if other.startswith(ends[0]) and other.endswith(ends[1])]
+    return names
+
+
 def template_sources(root: str, directory: Path = TEMPLATE_DIR) -> dict[str, str]:
-    """``root`` and every template it includes, at any depth: name -> source text. A name
-    built while rendering (``{% include "yade/triaxial_" ~ boundary ~ ".py.j2" %}``) may be
-    any template beside the one that builds it, so all of those count."""
+    """``root`` and every template it includes, at any depth: name -> source text."""
     env = _environment(directory)
     sources, waiting = {}, [root]
     while waiting:
@@ -91,10 +107,7 @@ def template_sources(root: str, directory: Path = TEMPLATE_DIR) -> dict[str, str
         if name in sources:
             continue
         sources[name] = env.loader.get_source(env, name)[0]
-        folder = Path(name).parent
-        for included in jinja2.meta.find_referenced_templates(env.parse(sources[name])):
-            waiting += [included] if included is not None else [
-                other for other in env.list_templates() if Path(other).parent == folder]
+        waiting += _referenced(env, sources[name])
     return sources
 
 

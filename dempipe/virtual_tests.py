@@ -13,7 +13,8 @@ TESTS = {
 # the triaxial section's own count for the LIGGGHTS cell, when its soil needs a larger cell
 # than YADE's bonded specimen
 CELL_PARTICLES = "liggghts_specimen_particles"
-# the triaxial section's end of loading past the peak, which YADE's specimen alone applies
+# the triaxial and shear_box sections' end of loading past the peak, which YADE's specimen
+# and box alone apply
 YADE_STOP = "yade_stop_after_drop"
 
 

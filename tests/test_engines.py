@@ -238,24 +238,39 @@ def test_strength_rises_with_confinement_and_gives_finite_friction_angle(triaxia
     assert envelope.cohesion > 0
 
 
+def small_box(config: dict, max_shear_displacement: float) -> dict:
+    """A dense 150-sphere YADE box (consolidated frictionless) sheared that far."""
+    return small(config, shear_box={"max_shear_displacement": max_shear_displacement,
+                                    "specimen_particles": 150},
+                 triaxial={"consolidation_friction": 0.0})
+
+
+def sheared_to_the_end(config: dict) -> dict:
+    """A config whose YADE box shears to max_shear_displacement, past its peak."""
+    out = small(config)
+    out["shear_box"].pop(YADE_STOP, None)
+    return out
+
+
+def run_yade_box(config: dict, material: dict, stress: float, folder):
+    """One YADE shear box rendered into ``folder`` and run: its curve and provenance record."""
+    render_input("yade/shear_box.py.j2", shear_box_context(
+        config["seed"], config["particles"], material, config["shear_box"], config["triaxial"],
+        stress), folder / "shear_box.py")
+    record = run_input("yade", folder / "shear_box.py", outputs={"curve_file": folder / "shear.csv"},
+                       log_path=folder / "run.log", provenance_path=folder / "prov.json",
+                       seed=config["seed"], time_limit_s=300)
+    return read_shear_curve(folder / "shear.csv"), record
+
+
 def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_material):
-    # A dense specimen (consolidated frictionless). At the quick config's friction 0.1 this
-    # 150-sphere box at 1 kPa dilates before its peak and collapses after it, faster than the
-    # lid follows: the stress swung 0.16-2.9 kPa (median 0.83), measured; the fit takes the
-    # stress acting at each peak.
-    config = small(quick, shear_box={"max_shear_displacement": 0.05, "specimen_particles": 150},
-                   triaxial={"consolidation_friction": 0.0})
+    # At the quick config's friction 0.1 this box at 1 kPa dilates before its peak and
+    # collapses after it, faster than the lid follows: the stress swung 0.16-2.9 kPa (median
+    # 0.83), measured; the fit takes the stress acting at each peak.
+    config = sheared_to_the_end(small_box(quick, 0.05))
     peaks, shares = {}, {}
     for stress in config["shear_box"]["normal_stresses_pa"]:
-        folder = tmp_path / f"s{stress:g}"
-        render_input("yade/shear_box.py.j2", shear_box_context(
-            config["seed"], config["particles"], bonded_material, config["shear_box"],
-            config["triaxial"], stress), folder / "shear_box.py")
-        record = run_input("yade", folder / "shear_box.py",
-                           outputs={"curve_file": folder / "shear.csv"},
-                           log_path=folder / "run.log", provenance_path=folder / "prov.json",
-                           seed=config["seed"], time_limit_s=300)
-        curve = read_shear_curve(folder / "shear.csv")
+        curve, record = run_yade_box(config, bonded_material, stress, tmp_path / f"s{stress:g}")
         summary = summarise_shear(curve, stress, STRENGTH_WINDOW["yade"])
         # the servo holds the lid's force: normal stress on the shrinking area stays near target
         assert curve.normal_stress_pa.median() == pytest.approx(stress, rel=0.15)
@@ -268,6 +283,31 @@ def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_materia
     # carry most of it (measured: 15-25 % of the peaks here, 8-13 % in Table 2's 1600-sphere
     # box, where the spheres' own forces across the plane were summed to check it)
     assert all(0 < share < 0.5 for share in shares.values())
+
+
+def test_shearing_stops_past_the_peak_and_leaves_the_peak_as_it_was(tmp_path, quick,
+                                                                   bonded_material):
+    # The same box sheared to 10 % of its side and stopped once tau has fallen 20 % below its
+    # peak: the stopped curve is the full one cut short. Measured here: the peak at 4.1 mm,
+    # the stop 7 records later, in 2201 shear steps against 14801.
+    stress = quick["shear_box"]["normal_stresses_pa"][0]
+    drop = quick["shear_box"][YADE_STOP]
+    runs = {name: run_yade_box(config, bonded_material, stress, tmp_path / name)
+            for name, config in (("full", sheared_to_the_end(small_box(quick, 0.1))),
+                                 ("stopped", small_box(quick, 0.1)))}
+    (full, full_record), (stopped, stopped_record) = runs["full"], runs["stopped"]
+    assert full.travel_fraction.iloc[-1] >= 1.0 > stopped.travel_fraction.iloc[-1]
+    pd.testing.assert_frame_equal(stopped, full.iloc[:len(stopped)])
+    read = {name: summarise_shear(curve, stress, STRENGTH_WINDOW["yade"])
+            for name, (curve, _) in runs.items()}
+    assert read["stopped"]["peak_tau_pa"] == read["full"]["peak_tau_pa"]
+    assert not read["stopped"]["peak_at_end"]
+    # it stopped at the first record that had fallen that far below a peak above the floor
+    tau = stopped.tau_pa
+    below = (tau <= (1 - drop) * tau.cummax()) & (tau.cummax() > 0.1 * stress)
+    assert below.iloc[-1] and not below.iloc[:-1].any()
+    assert (stopped_record["reported"]["shear_steps"]
+            < 0.5 * full_record["reported"]["shear_steps"])
 
 
 def liggghts_shear_run(folder, config, micro, stress):

@@ -357,9 +357,11 @@ def test_a_templates_digest_follows_every_template_it_includes(tmp_path):
     assert set(template_sources("liggghts/shear_box.in.j2")) == {
         "liggghts/shear_box.in.j2", "liggghts/specimen.in.j2", "liggghts/lid.in.j2",
         "liggghts/soil_model.in.j2", "liggghts/size_classes.in.j2"}
-    # a name built while rendering may be any template beside its includer
-    assert {"yade/triaxial_walls.py.j2", "yade/triaxial_periodic.py.j2"} <= set(
-        template_sources("yade/triaxial.py.j2"))
+    # a name built while rendering may be any template with its constant ends: the boundary
+    # includes, not the shear box beside them
+    assert set(template_sources("yade/triaxial.py.j2")) == {
+        "yade/triaxial.py.j2", "yade/triaxial_walls.py.j2", "yade/triaxial_periodic.py.j2",
+        "yade/materials.py.j2", "yade/loose_cloud.py.j2", "yade/past_peak.py.j2"}
     # one line changed two includes down is another digest
     same, changed = tmp_path / "same", tmp_path / "changed"
     for copy in (same, changed):
@@ -369,3 +371,25 @@ def test_a_templates_digest_follows_every_template_it_includes(tmp_path):
     digest = templates_sha256("liggghts/shear_box.in.j2")
     assert templates_sha256("liggghts/shear_box.in.j2", same) == digest
     assert templates_sha256("liggghts/shear_box.in.j2", changed) != digest
+
+
+def stop_rule(stop_drop):
+    """The YADE tests' stop past the peak (yade/past_peak.py.j2), rendered and loaded."""
+    namespace = {"math": math}
+    exec(render("yade/past_peak.py.j2", {"stop_drop": stop_drop}), namespace)
+    return namespace["past_peak"]
+
+
+def first_stop(stresses, floor, stop_drop=0.2):
+    past_peak = stop_rule(stop_drop)
+    return next((i for i, stress in enumerate(stresses) if past_peak(stress, floor)), None)
+
+
+def test_the_stop_past_the_peak_waits_for_a_peak_above_its_floor():
+    # the first taus of the paper config's 10 kPa YADE box (-268, 2341, 4235 Pa, measured),
+    # then a synthetic peak and fall
+    taus = [-268.0, 2341.0, 4235.0, 12000.0, 21000.0, 19000.0, 16500.0, 14000.0]
+    assert first_stop(taus, floor=1000.0) == 6          # 16500 <= 0.8 * 21000
+    assert first_stop(taus, floor=-math.inf) == 0       # 0.8 of a negative peak is no fall
+    assert first_stop(taus, floor=1000.0, stop_drop=0.3) == 7
+    assert first_stop(taus, floor=1000.0, stop_drop=None) is None

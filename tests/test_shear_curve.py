@@ -25,6 +25,18 @@ def test_a_curve_still_rising_at_the_limit_has_no_peak():
     assert not peaked["peak_at_end"] and peaked["shear_displacement_at_peak_m"] < 0.04
 
 
+def test_a_box_stopped_past_its_peak_has_one_though_the_peak_is_near_its_end():
+    # synthetic, like the paper config's 1 kPa YADE box, whose brittle peak came at 4.6 mm
+    # and the stop 0.5 mm later, of a 93.5 mm travel: here the peak at 4.9 mm, the fall to
+    # 7 kPa in the last two records
+    displacement = np.linspace(0.0, 0.0051, 52)
+    tau = np.where(displacement <= 0.0049, 9000.0 * displacement / 0.0049, 7000.0)
+    curve = synthetic_curve(tau).assign(shear_displacement_m=displacement)
+    assert summarise_shear(curve, 1000.0, 0.0)["peak_at_end"]
+    stopped = curve.assign(travel_fraction=displacement / 0.0935)
+    assert not summarise_shear(stopped, 1000.0, 0.0)["peak_at_end"]
+
+
 def test_the_liggghts_reading_is_not_lifted_by_record_to_record_noise():
     # synthetic: a rising curve as the LIGGGHTS box draws it (200 records, swings of 5 %)
     clean = 9000.0 * (1.0 - np.exp(-np.linspace(0.0, 4.0, 200)))

@@ -140,6 +140,17 @@ O.engines = O.engines + [TranslationEngine(ids=list(upper), translationAxis=(1, 
 start_time, lid0 = O.time, lid_body.state.pos[2]
 max_displacement = MAX_DISPLACEMENT_FRACTION * side
 rows = []
+# Loading ends past the peak once the stress read at a record has fallen STOP_DROP below its
+# peak so far (None: never), a peak above the floor the test gives: where loading starts, 0.8
+# of the peak so far is no fall (sigma1 starts at sigma3; a box's first tau can be negative).
+STOP_DROP = 0.2
+peak = {"stress": -math.inf}
+
+
+def past_peak(stress, floor):
+    peak["stress"] = max(peak["stress"], stress)
+    return (STOP_DROP is not None and peak["stress"] > floor
+            and stress <= (1 - STOP_DROP) * peak["stress"])
 
 
 def far_side_x(frame, below):
@@ -166,10 +177,12 @@ def record():
     # The part of tau the frames' edges carry: with each half in equilibrium, tau is the
     # spheres' own shear across the plane plus this.
     edge_tau = (far_side_x(lower, False) - far_side_x(upper, True)) / area
+    travel = displacement / max_displacement
     rows.append((displacement, tau, lid_force() / area, lid_body.state.pos[2] - lid0,
-                 len(bonded_pairs()), edge_tau))
-    print("DEMPIPE progress %.4f %d" % (min(1.0, displacement / max_displacement), O.iter))
-    if displacement >= max_displacement:
+                 len(bonded_pairs()), edge_tau, travel))
+    print("DEMPIPE progress %.4f %d" % (min(1.0, travel), O.iter))
+    # the floor a tenth of the normal stress, which any soil's strength exceeds
+    if past_peak(tau, 0.1 * NORMAL_STRESS) or displacement >= max_displacement:
         O.pause()
 
 
@@ -181,7 +194,7 @@ O.wait()
 with open("shear.csv", "w", newline="") as fh:
     writer = csv.writer(fh)
     writer.writerow(["shear_displacement_m", "tau_pa", "normal_stress_pa", "normal_displacement_m",
-                     "intact_bonds", "edge_tau_pa"])
+                     "intact_bonds", "edge_tau_pa", "travel_fraction"])
     writer.writerows(("%.8g" % v for v in row) for row in rows)
 
 print("DEMPIPE particles %d" % len(spheres))

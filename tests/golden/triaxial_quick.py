@@ -14,8 +14,6 @@ CLASS_COUNTS = [123, 27, ]
 SIGMA3 = 10000.0
 STRAIN_RATE = 0.025
 MAX_STRAIN = 0.15
-# Loading ends past the peak once sigma1 has fallen this fraction below it (None: never).
-STOP_DROP = 0.2
 DENSITY = 3080
 RECORD_EVERY = 200
 
@@ -166,12 +164,17 @@ mean_diameter = 2 * sum(b.shape.radius for b in spheres) / len(spheres)
 print("DEMPIPE inertial_number %.6g" % (STRAIN_RATE * mean_diameter * math.sqrt(DENSITY / SIGMA3)))
 
 rows = []
-peak = {"sigma1": -math.inf}
+# Loading ends past the peak once the stress read at a record has fallen STOP_DROP below its
+# peak so far (None: never), a peak above the floor the test gives: where loading starts, 0.8
+# of the peak so far is no fall (sigma1 starts at sigma3; a box's first tau can be negative).
+STOP_DROP = 0.2
+peak = {"stress": -math.inf}
 
 
-def past_peak(s1):
-    peak["sigma1"] = max(peak["sigma1"], s1)
-    return STOP_DROP is not None and s1 <= (1 - STOP_DROP) * peak["sigma1"]
+def past_peak(stress, floor):
+    peak["stress"] = max(peak["stress"], stress)
+    return (STOP_DROP is not None and peak["stress"] > floor
+            and stress <= (1 - STOP_DROP) * peak["stress"])
 
 
 def record():
@@ -182,7 +185,7 @@ def record():
     rows.append((strain, s1, s2, s3, s1 - s3, volumetric, porosity(), len(bonded_pairs()),
                  unbalancedForce()))
     print("DEMPIPE progress %.4f %d" % (min(1.0, strain / MAX_STRAIN), O.iter))
-    if past_peak(s1) or strain >= MAX_STRAIN:
+    if past_peak(s1, SIGMA3) or strain >= MAX_STRAIN:
         O.pause()
 
 
