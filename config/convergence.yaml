@@ -90,7 +90,7 @@ calibration:
     friction: 0.42175997921451824
     strength_scale: 21.638920511255552
   specimens_per_stress: 6
-  yade_specimens_per_stress: 16
+  yade_specimens_per_stress: [39, 6, 33]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
   # As config/paper.yaml: calibrated in the periodic triaxial cell, stepping rolling friction.

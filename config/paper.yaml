@@ -121,10 +121,13 @@ calibration:
   # seeds 4-6 scatter more than 1-3 did, so three understated the scatter. The 1600-sphere
   # box with six: +- 452 Pa, +- 2.63 deg.
   specimens_per_stress: 6
-  # YADE's calibration takes 16 a stress: its specimens now stop once past their peak (18 ran
-  # in 322 s of engine time, against 992 s before), so 48 cost about what 18 did, and the fit
-  # through them narrows (at 84 specimens c's interval lay inside the tolerance)
-  yade_specimens_per_stress: 16
+  # YADE's calibration: 39, 6 and 33 specimens at 1, 4 and 10 kPa. The Coulomb line's slope,
+  # so phi, is fixed by the ends of the stress range; six at 4 kPa test that the envelope is
+  # straight. Sixteen at each (48) read phi +- 1.07 deg; from their scatter (sigma1's standard
+  # deviation 1391, 1652, 2099 Pa) and engine time (13.9, 11.2, 30.5 s a specimen) this design
+  # was put at +- 0.70-0.73 deg for 1615 s (20 at each: +- 0.94 for 1112 s). The 78 read c =
+  # 6931 +- 271 Pa, phi = 32.31 +- 0.73 deg in 1508 s (measured, docs/physics.md)
+  yade_specimens_per_stress: [39, 6, 33]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
   # Calibrated in the target's own test, the periodic triaxial cell of the `triaxial` section

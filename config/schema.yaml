@@ -363,12 +363,15 @@ properties:
         default: 3
       yade_specimens_per_stress:
         description: >-
-          The YADE calibration's own specimens per stress, where it takes more than the
-          LIGGGHTS one (specimens_per_stress otherwise); no part of the LIGGGHTS key. The size
-          study and the checks keep specimens_per_stress.
-        type: integer
-        minimum: 1
-        maximum: 100
+          The YADE calibration's own specimens (seeds seed, seed + 1, ...) at each of
+          triaxial.confining_pressures_pa, one count per pressure, where it takes more than the
+          LIGGGHTS one (specimens_per_stress at every pressure otherwise); no part of the
+          LIGGGHTS key. The slope of the Coulomb line, so phi, is fixed best by specimens at
+          the lowest and highest pressures, those between test that the envelope is straight.
+          The size study and the checks keep specimens_per_stress.
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 1, maximum: 100}
       converged_when:
         description: >-
           When an iteration counts as converged and the loop stops. estimate: its c and phi

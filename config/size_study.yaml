@@ -105,7 +105,7 @@ calibration:
   # as config/paper.yaml, so both engines' keys are its own and the study's 1x specimens are
   # its calibration's
   specimens_per_stress: 6
-  yade_specimens_per_stress: 16
+  yade_specimens_per_stress: [39, 6, 33]
 
 size_study:
   particle_factors: [0.5, 1, 2]

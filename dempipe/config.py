@@ -188,6 +188,11 @@ def _cross_checks(config: dict) -> list[str]:
                         ("shear_box.normal_stresses_pa", config["shear_box"]["normal_stresses_pa"])):
         if any(b_ <= a for a, b_ in zip(values, values[1:])):
             problems.append(f"{key}: value {values} is not allowed; allowed: strictly increasing values")
+    counts = config["calibration"].get("yade_specimens_per_stress")
+    if counts is not None and len(counts) != len(t["confining_pressures_pa"]):
+        problems.append(f"calibration.yade_specimens_per_stress: value {counts} has "
+                        f"{len(counts)} counts for {len(t['confining_pressures_pa'])} "
+                        f"triaxial.confining_pressures_pa; allowed: one count per pressure")
     problems += _calibration_checks(config["calibration"], config["contact"])
     problems += _phi_parameter_checks(config["liggghts_soil"])
     problems += _liggghts_soil_checks(config["contact"])

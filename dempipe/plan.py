@@ -40,9 +40,11 @@ CALIBRATION_SECTIONS = {
 CALIBRATION_TEMPLATES = {"yade_triaxial": "yade/triaxial.py.j2",
                          "liggghts_shear_box": "liggghts/shear_box.in.j2",
                          "liggghts_triaxial": "liggghts/triaxial.in.j2"}
+# the YADE calibration's own specimen counts (calibration_specimens)
+YADE_SPECIMENS = "yade_specimens_per_stress"
 # calibration keys that steer the YADE loop alone: a change to one leaves the LIGGGHTS soil
 YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_min",
-                  "bond_strength_scale_max", "yade_specimens_per_stress")
+                  "bond_strength_scale_max", YADE_SPECIMENS)
 # limits that only validate a config: a change to one runs nothing differently
 CHECK_ONLY_KEYS = ("max_inertial_number",)
 # choices left out of the key at their defaults: calibrations made before the choice existed
@@ -76,30 +78,35 @@ def particle_counts(config: dict, test: str) -> list[int]:
     return [round(f * own) for f in config["size_study"]["particle_factors"]]
 
 
-def calibration_specimens(config: dict, engine: str) -> int:
-    """Specimens per stress in an engine's calibration: YADE's own count where given (its
-    runs are cheap enough for the dozens a narrow interval takes), else the shared one."""
+def calibration_specimens(config: dict, engine: str) -> int | list[int]:
+    """Specimens per stress in an engine's calibration: YADE's own counts where given, one
+    per confining pressure (its runs are cheap enough for the dozens a narrow interval
+    takes), else the shared count."""
     calibration = config["calibration"]
     if engine == "yade":
-        return calibration.get("yade_specimens_per_stress", calibration["specimens_per_stress"])
+        return calibration.get(YADE_SPECIMENS, calibration["specimens_per_stress"])
     return calibration["specimens_per_stress"]
 
 
 def specimens(config: dict, test: str, particles: int | None = None,
-              per_stress: int | None = None) -> dict[str, dict]:
+              per_stress: int | list[int] | None = None) -> dict[str, dict]:
     """Specimen name -> its stress, seed and particle count. Names are stress/seed
     (``sigma3_pa~1000/seed~1``), under ``particles~N/`` unless N is the config's own count,
     so the config's size shares its runs with the calibration's iteration 0. ``per_stress``
-    seeds at each stress, by default calibration.specimens_per_stress."""
+    seeds at each stress (one count for all, or one per stress), by default
+    calibration.specimens_per_stress."""
     _, section, stresses, stress_key = TESTS[test]
     own = section_of(config, test)["specimen_particles"]
     particles = own if particles is None else particles
     prefix = "" if particles == own else run_name(particles=particles) + "/"
     first = config["seed"]
-    seeds = range(first, first + (per_stress or config["calibration"]["specimens_per_stress"]))
+    counts = per_stress or config["calibration"]["specimens_per_stress"]
+    if isinstance(counts, int):
+        counts = [counts] * len(config[section][stresses])
     return {f"{prefix}{run_name(**{stress_key: stress})}/{run_name(seed=seed)}":
             {"stress": stress, "seed": seed, "particles": particles}
-            for stress in config[section][stresses] for seed in seeds}
+            for stress, count in zip(config[section][stresses], counts)
+            for seed in range(first, first + count)}
 
 
 def sized(section: dict, specimen: dict) -> dict:

@@ -177,6 +177,9 @@ def test_yaml_number_without_dot_gets_a_hint(tmp_path, paper_raw):
     (lambda c: c["calibration"].update(max_iterations=5), r"calibration\.max_iterations: value 5"),
     (lambda c: c["triaxial"].update(boundary="walls", loading="plane_strain"),
      r"triaxial\.loading: value 'plane_strain' needs triaxial\.boundary 'periodic', not 'walls'"),
+    (lambda c: c["calibration"].update(yade_specimens_per_stress=[8, 8]),
+     r"calibration\.yade_specimens_per_stress: value \[8, 8\] has 2 counts for 3 "
+     r"triaxial\.confining_pressures_pa; allowed: one count per pressure"),
 ])
 def test_cross_checks(raw, change, message):
     change(raw)

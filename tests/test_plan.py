@@ -212,17 +212,21 @@ def test_the_liggghts_cell_can_be_larger_than_yades_specimen_and_keys_only_its_c
     assert plan.calibration_key("yade") == same.calibration_key("yade")
 
 
-def test_yades_calibration_can_take_more_specimens_and_keys_only_its_own(quick_raw):
+def test_yades_calibration_can_take_its_own_specimens_at_each_pressure_and_keys_only_them(quick_raw):
     quick_raw["liggghts_soil"]["calibration_test"] = "triaxial"
     quick_raw["size_study"] = {"particle_factors": [1, 2], "tests": ["yade_triaxial"]}
     same = plan_of(copy.deepcopy(quick_raw))
     shared = quick_raw["calibration"]["specimens_per_stress"]
-    quick_raw["calibration"]["yade_specimens_per_stress"] = shared + 4
+    pressures = quick_raw["triaxial"]["confining_pressures_pa"]
+    counts = [shared + 4, shared, shared + 2][:len(pressures)]
+    quick_raw["calibration"]["yade_specimens_per_stress"] = counts
     plan = plan_of(quick_raw)
-    pressures = len(quick_raw["triaxial"]["confining_pressures_pa"])
-    seeds = {engine: {i["seed"] for i in plan.specimens[engine].values()} for engine in ENGINES}
-    assert len(plan.specimens["yade"]) == (shared + 4) * pressures
-    assert seeds["liggghts"] < seeds["yade"] and len(seeds["liggghts"]) == shared
+    for pressure, count in zip(pressures, counts):
+        seeds = [i["seed"] for i in plan.specimens["yade"].values() if i["stress"] == pressure]
+        assert seeds == list(range(quick_raw["seed"], quick_raw["seed"] + count))
+    liggghts_seeds = {i["seed"] for i in plan.specimens["liggghts"].values()}
+    assert len(plan.specimens["liggghts"]) == shared * len(pressures)
+    assert len(liggghts_seeds) == shared
     # the LIGGGHTS check and the size study keep the shared count
     assert plan.liggghts_triaxial_runs == same.liggghts_triaxial_runs
     assert plan.size_specimens == same.size_specimens
@@ -354,3 +358,5 @@ def test_a_calibration_is_keyed_by_its_tests_templates(quick_raw, monkeypatch):
     monkeypatch.setitem(CALIBRATION_TEMPLATES, "liggghts_shear_box", "liggghts/column.in.j2")
     assert base.calibration_key("liggghts") != keys["liggghts"]
     assert base.calibration_key("yade") == keys["yade"]
+
+
