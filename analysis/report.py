@@ -253,7 +253,8 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
          "cohesion_ci95_pa": calibration["shear_box_cohesion_ci95_pa"],
          "friction_angle_deg": calibration["shear_box_friction_angle_deg"],
          "friction_angle_ci95_deg": calibration["shear_box_friction_angle_ci95_deg"],
-         "note": "calibrated YADE material; one specimen per stress"},
+         "note": f"calibrated YADE material; fit through {calibration['shear_box_specimens']} "
+                 "boxes' peaks"},
         {"source": "YADE shear box, across its plane",
          **{key: calibration["shear_box_across_plane"][key] for key in (
              "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg")},

@@ -125,6 +125,7 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "shear_box_cohesion_ci95_pa": shear["cohesion_ci95_pa"],
             "shear_box_friction_angle_deg": shear["friction_angle_deg"],
             "shear_box_friction_angle_ci95_deg": shear["friction_angle_ci95_deg"],
+            "shear_box_specimens": shear["points"],
             # its spheres' own shear across the plane, the frames' edges' part taken out
             "shear_box_across_plane": shear["across_plane"],
             # the bin's soil in the triaxial cell, the test the target was measured with:

@@ -96,6 +96,10 @@ shear_box:
   max_shear_displacement: 0.12
   # YADE's box stops once tau has fallen 20 % below its peak (the LIGGGHTS box shears on)
   yade_stop_after_drop: 0.2
+  # The check of the calibrated material, three seeds a stress: stopped past their peaks,
+  # nine boxes cost less than the three run to 12 % did (9 boxes: 32.5 % of the steps, every
+  # peak kept; measured, docs/physics.md)
+  yade_check_specimens_per_stress: 3
   max_inertial_number: 1.0e-3
 
 calibration:

@@ -241,7 +241,8 @@ properties:
       normal_stresses_pa:
         description: >-
           Normal stresses on the lid, strictly increasing: calibration.specimens_per_stress
-          runs each in the LIGGGHTS calibration, one each in the YADE check.
+          runs each in the LIGGGHTS calibration, yade_check_specimens_per_stress in the YADE
+          check.
         type: array
         minItems: 1
         maxItems: 20
@@ -269,6 +270,14 @@ properties:
         type: number
         minimum: 0.01
         maximum: 0.3
+      yade_check_specimens_per_stress:
+        description: >-
+          YADE boxes (packing seeds seed, seed + 1, ...) at each normal stress in the check of
+          the calibrated material; no part of the LIGGGHTS key.
+        type: integer
+        minimum: 1
+        maximum: 100
+        default: 1
       yade_stop_after_drop:
         description: >-
           YADE's box stops shearing before max_shear_displacement once tau, read at every

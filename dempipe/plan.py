@@ -21,8 +21,8 @@ from dempipe.naming import run_name
 from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
-from dempipe.virtual_tests import (CELL_PARTICLES, TESTS, YADE_STOP, calibration_test,
-                                   section_of, size_study_tests)
+from dempipe.virtual_tests import (CELL_PARTICLES, TESTS, YADE_BOX_CHECKS, YADE_STOP,
+                                   calibration_test, section_of, size_study_tests)
 
 ENGINES = ("yade", "liggghts")
 # the file a finished specimen of each virtual test leaves
@@ -123,7 +123,8 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
         left_out = CHECK_ONLY_KEYS + {("liggghts", "calibration"): YADE_LOOP_KEYS,
                                       ("yade", "triaxial"): (CELL_PARTICLES,),
                                       ("liggghts", "triaxial"): (YADE_STOP,),
-                                      ("liggghts", "shear_box"): (YADE_STOP,)}.get((engine, section), ())
+                                      ("liggghts", "shear_box"): (YADE_STOP, YADE_BOX_CHECKS)
+                                      }.get((engine, section), ())
         return {key: value for key, value in values.items()
                 if key not in left_out and KEY_NEUTRAL_DEFAULTS.get(key, ()) != value}
 
@@ -215,16 +216,20 @@ class Plan:
                 for engine, test in self.calibration_tests.items()}
 
     @functools.cached_property
+    def box_checks(self) -> dict[str, dict]:
+        """The YADE box's check of the calibrated material: every normal stress at
+        shear_box.yade_check_specimens_per_stress seeds."""
+        return specimens(self.cfg, "yade_shear_box",
+                         per_stress=self.cfg["shear_box"][YADE_BOX_CHECKS])
+
+    @functools.cached_property
     def box_runs(self) -> dict[str, dict]:
-        """YADE shear boxes: the check of the calibrated material (one per normal stress) and
-        the size study's on the starting soil (``start/...``)."""
-        checks = {name: {"stress": s, "seed": self.cfg["seed"],
-                         "particles": self.cfg["shear_box"]["specimen_particles"]}
-                  for name, s in self.normal_stresses.items()}
+        """YADE shear boxes: the check of the calibrated material and the size study's on the
+        starting soil (``start/...``)."""
         starts = {f"start/{name}": info
                   for runs in self.size_specimens["yade_shear_box"].values()
                   for name, info in runs.items()}
-        return {**checks, **starts}
+        return {**self.box_checks, **starts}
 
     def specimen_setup(self, engine: str, specimen: str) -> dict:
         """What rendering a calibration specimen takes, besides its seed and micro-parameters
@@ -315,10 +320,12 @@ class Plan:
 
     def shear_curves(self) -> dict[str, str]:
         """The YADE shear box check's curves, by run name."""
-        return {name: f"{self.out}/shear_box/{name}/shear.csv" for name in self.normal_stresses}
+        return {name: f"{self.out}/shear_box/{name}/shear.csv" for name in self.box_checks}
 
     def shear_curves_by_stress(self) -> dict[float, str]:
-        return {self.normal_stresses[name]: path for name, path in self.shear_curves().items()}
+        """The check's first seed at each normal stress, the curves the figures show."""
+        return {stress: f"{self.out}/shear_box/{self.first_specimen[name]}/shear.csv"
+                for name, stress in self.normal_stresses.items()}
 
     def model_sections(self, engine: str) -> dict[str, dict]:
         """The config sections an engine's calibrated model is built from."""
@@ -575,7 +582,7 @@ class Plan:
                 folder = Path(fit).parent
                 for name in self.specimens[engine]:
                     records[f"{calibration_stage(test)} {folder.name} {name}"] = str(folder / name / "provenance.json")
-        for name in self.normal_stresses:
+        for name in self.box_checks:
             records[f"yade shear box {name}"] = f"{self.out}/shear_box/{name}/provenance.json"
         for name in self.liggghts_triaxial_runs:
             records[f"liggghts triaxial check {name}"] = f"{self.out}/liggghts_triaxial/{name}/provenance.json"

@@ -16,6 +16,9 @@ CELL_PARTICLES = "liggghts_specimen_particles"
 # the triaxial and shear_box sections' end of loading past the peak, which YADE's specimen
 # and box alone apply
 YADE_STOP = "yade_stop_after_drop"
+# the shear_box section's count of YADE boxes at each normal stress in the check of the
+# calibrated material
+YADE_BOX_CHECKS = "yade_check_specimens_per_stress"
 
 
 def section_of(config: dict, test: str) -> dict:

@@ -252,7 +252,7 @@ def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
     starts = {name.removeprefix("start/") for name in plan.box_runs if name.startswith("start/")}
     assert starts == {name for runs in plan.size_specimens["yade_shear_box"].values() for name in runs}
     assert plan.box_micro("start/sigma_n_pa~1000/seed~1") == plan.iteration_dir("yade", 0) + "/micro.json"
-    assert plan.box_micro("sigma_n_pa~1000") == plan.material("yade")
+    assert plan.box_micro("sigma_n_pa~1000/seed~1") == plan.material("yade")
     assert "size_study" in plan.figures and set(plan.size_study_outputs) <= set(plan.report_inputs())
 
 
@@ -360,3 +360,24 @@ def test_a_calibration_is_keyed_by_its_tests_templates(quick_raw, monkeypatch):
     assert base.calibration_key("yade") == keys["yade"]
 
 
+
+def test_the_yade_box_check_runs_its_own_seeds_at_each_stress_and_keys_no_calibration(quick_raw):
+    same = plan_of(copy.deepcopy(quick_raw))
+    unstopped = copy.deepcopy(quick_raw)
+    del unstopped["shear_box"]["yade_stop_after_drop"]
+    quick_raw["shear_box"]["yade_check_specimens_per_stress"] = 3
+    plan = plan_of(quick_raw)
+    stresses = quick_raw["shear_box"]["normal_stresses_pa"]
+    assert sorted((i["stress"], i["seed"]) for i in plan.box_checks.values()) == sorted(
+        (s, seed) for s in stresses for seed in (1, 2, 3))
+    assert len(same.box_checks) == len(stresses)
+    # every box in the fit, the first seed's curves in the figures
+    assert set(plan.shear_curves()) == set(plan.box_checks)
+    assert list(plan.shear_curves_by_stress().values()) == [
+        f"results/x/shear_box/sigma_n_pa~{s:g}/seed~1/shear.csv" for s in stresses]
+    assert all(plan.box_micro(name) == plan.material("yade") for name in plan.box_checks)
+    # the LIGGGHTS box calibration (the quick config's) and the YADE one keep their keys
+    # whatever the check's seeds and whether YADE's box stops past its peak
+    for engine in ENGINES:
+        assert plan.calibration_key(engine) == same.calibration_key(engine)
+        assert plan_of(unstopped).calibration_key(engine) == same.calibration_key(engine)

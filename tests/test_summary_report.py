@@ -76,6 +76,7 @@ def run(tmp_path):
         "shear_fit": write(out / "shear_box/fit.json", {"cohesion_pa": 15080.0, "friction_angle_deg": 44.7,
                                                          "cohesion_ci95_pa": 27353.0,
                                                          "friction_angle_ci95_deg": 89.6,
+                                                         "points": 3,
                                                          "across_plane": {
                                                              "cohesion_pa": 14020.0,
                                                              "friction_angle_deg": 41.3,

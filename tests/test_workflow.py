@@ -48,6 +48,11 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     assert re.search(rf"^run_triaxial\s+{sum(yade_counts)}$", text, re.M)
     assert re.search(rf"^run_liggghts_cell\s+{per_stress * pressures}$", text, re.M)
     assert "run_liggghts_shear_box" not in text
+    # the YADE box's check: three seeds at each normal stress
+    boxes = paper["shear_box"]["yade_check_specimens_per_stress"]
+    assert boxes == 3
+    assert re.search(rf"^run_shear_box\s+{boxes * len(paper['shear_box']['normal_stresses_pa'])}$",
+                     text, re.M)
     # Figs. 12-14's grid (6 rake angles x 5 speeds at 20 cm) on three beds and Fig. 11's
     # validation pass on five
     assert re.search(r"^run_pass\s+95$", text, re.M) and re.search(r"^fill_bin\s+5$", text, re.M)

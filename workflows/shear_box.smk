@@ -1,5 +1,5 @@
-# Direct shear box in YADE: with the calibrated material, one job per normal stress (the
-# check), and on the starting soil at the size study's specimen sizes (shear_box/start/...).
+# Direct shear box in YADE: with the calibrated material, one job per normal stress and seed
+# (the check), and on the starting soil at the size study's specimen sizes (shear_box/start/...).
 from calibration.shear_box import run_shear_box, tabulate_shear
 
 
@@ -40,7 +40,7 @@ rule shear_box_fit:
             log[0],
             rule,
             tabulate_shear,
-            [(PLAN.normal_stresses[name], input[name]) for name in PLAN.normal_stresses],
+            [(PLAN.box_checks[name]["stress"], input[name]) for name in PLAN.box_checks],
             output.table,
             output.fit,
             engine="yade",
