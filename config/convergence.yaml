@@ -87,8 +87,8 @@ calibration:
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
   start:                          # as config/paper.yaml (the two share both calibrations)
-    friction: 0.42175997921451824
-    strength_scale: 21.638920511255552
+    friction: 0.41975910772322444
+    strength_scale: 21.853768191490232
   specimens_per_stress: 6
   yade_specimens_per_stress: [39, 6, 33]
 

@@ -96,9 +96,9 @@ shear_box:
   max_shear_displacement: 0.12
   # YADE's box stops once tau has fallen 20 % below its peak (the LIGGGHTS box shears on)
   yade_stop_after_drop: 0.2
-  # The check of the calibrated material, three seeds a stress: stopped past their peaks,
-  # nine boxes cost less than the three run to 12 % did (9 boxes: 32.5 % of the steps, every
-  # peak kept; measured, docs/physics.md)
+  # The check of the calibrated material, three seeds a stress: stopped past their peaks the
+  # nine took 717 s of engine time, the three run to 12 % before 999 s (every peak kept;
+  # measured, docs/physics.md)
   yade_check_specimens_per_stress: 3
   max_inertial_number: 1.0e-3
 
@@ -113,12 +113,16 @@ calibration:
   # Where the YADE loop starts. From Table 3's own values (friction 0.3, factor 1: c ~ 0,
   # phi 43.5 deg between walls) it needs more than 4 rounds. In the periodic cell the loop
   # went from friction 0.40, bonds x 19.0 to 0.4224, x 20.31 in 3 rounds with 3 specimens per
-  # stress, and from there to here in 3 rounds with 6 (c = 6928 +- 741 Pa, phi = 32.20 +-
-  # 2.07 deg, measured). The engine is deterministic, so from here round 1 repeats that
-  # answer's runs.
+  # stress, and from there to friction 0.4218, bonds x 21.64 in 3 rounds with 6 (c = 6928 +-
+  # 741 Pa, phi = 32.20 +- 2.07 deg). Through the 78 specimens below that soil read c = 6931
+  # +- 271 Pa, phi = 32.31 +- 0.73 deg (phi's interval 0.04 deg past 33), the loop's next
+  # round c = 7203 +- 285 Pa, phi = 31.75 +- 0.77 deg (0.02 deg past 31); here, the secant
+  # between the two, they read c = 7047 +- 285 Pa, phi = 32.13 +- 0.77 deg, both intervals
+  # inside the tolerance (measured, docs/physics.md). The engine is deterministic, so round
+  # 0 repeats those runs.
   start:
-    friction: 0.42175997921451824
-    strength_scale: 21.638920511255552
+    friction: 0.41975910772322444
+    strength_scale: 21.853768191490232
   # Six packings per stress in both engines. With three, the 95 % intervals were YADE
   # c +- 764 Pa, phi +- 2.13 deg and LIGGGHTS (400-sphere box) +- 1505 Pa, +- 7.37 deg
   # (tolerance 706 Pa, 1 deg); with six, +- 741 Pa, +- 2.07 deg and +- 1071 Pa, +- 5.45 deg:
@@ -129,8 +133,8 @@ calibration:
   # so phi, is fixed by the ends of the stress range; six at 4 kPa test that the envelope is
   # straight. Sixteen at each (48) read phi +- 1.07 deg; from their scatter (sigma1's standard
   # deviation 1391, 1652, 2099 Pa) and engine time (13.9, 11.2, 30.5 s a specimen) this design
-  # was put at +- 0.70-0.73 deg for 1615 s (20 at each: +- 0.94 for 1112 s). The 78 read c =
-  # 6931 +- 271 Pa, phi = 32.31 +- 0.73 deg in 1508 s (measured, docs/physics.md)
+  # was put at +- 0.70-0.73 deg for 1615 s (20 at each: +- 0.94 for 1112 s); the 78 read phi
+  # +- 0.73 deg in 1508 s of engine time (measured, docs/physics.md)
   yade_specimens_per_stress: [39, 6, 33]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs

@@ -99,9 +99,9 @@ calibration:
   friction_angle_tolerance_deg: 1.0
   cohesion_tolerance_fraction: 0.1
   max_iterations: 4
-  start:                          # where config/paper.yaml converged (round 0)
-    friction: 0.42175997921451824
-    strength_scale: 21.638920511255552
+  start:                          # where config/paper.yaml starts, and converges in round 0
+    friction: 0.41975910772322444
+    strength_scale: 21.853768191490232
   # as config/paper.yaml, so both engines' keys are its own and the study's 1x specimens are
   # its calibration's
   specimens_per_stress: 6
