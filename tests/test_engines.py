@@ -130,10 +130,11 @@ def run_triaxial_script(config: dict, material: dict, pressure: float, folder) -
                      seed=config["seed"], time_limit_s=300)
 
 
-def run_to_the_end(config: dict) -> dict:
-    """A config whose YADE specimen loads to max_axial_strain, past its peak."""
+def run_to_the_end(config: dict, section: str = "triaxial") -> dict:
+    """A config whose YADE test in ``section`` (its specimen, or with "shear_box" its box)
+    loads to its limit strain or displacement, past its peak."""
     out = small(config)
-    out["triaxial"].pop(YADE_STOP, None)
+    out[section].pop(YADE_STOP, None)
     return out
 
 
@@ -245,13 +246,6 @@ def small_box(config: dict, max_shear_displacement: float) -> dict:
                  triaxial={"consolidation_friction": 0.0})
 
 
-def sheared_to_the_end(config: dict) -> dict:
-    """A config whose YADE box shears to max_shear_displacement, past its peak."""
-    out = small(config)
-    out["shear_box"].pop(YADE_STOP, None)
-    return out
-
-
 def run_yade_box(config: dict, material: dict, stress: float, folder):
     """One YADE shear box rendered into ``folder`` and run: its curve and provenance record."""
     render_input("yade/shear_box.py.j2", shear_box_context(
@@ -267,7 +261,7 @@ def test_shear_box_peak_rises_with_normal_stress(tmp_path, quick, bonded_materia
     # At the quick config's friction 0.1 this box at 1 kPa dilates before its peak and
     # collapses after it, faster than the lid follows: the stress swung 0.16-2.9 kPa (median
     # 0.83), measured; the fit takes the stress acting at each peak.
-    config = sheared_to_the_end(small_box(quick, 0.05))
+    config = run_to_the_end(small_box(quick, 0.05), "shear_box")
     peaks, shares = {}, {}
     for stress in config["shear_box"]["normal_stresses_pa"]:
         curve, record = run_yade_box(config, bonded_material, stress, tmp_path / f"s{stress:g}")
@@ -293,7 +287,7 @@ def test_shearing_stops_past_the_peak_and_leaves_the_peak_as_it_was(tmp_path, qu
     stress = quick["shear_box"]["normal_stresses_pa"][0]
     drop = quick["shear_box"][YADE_STOP]
     runs = {name: run_yade_box(config, bonded_material, stress, tmp_path / name)
-            for name, config in (("full", sheared_to_the_end(small_box(quick, 0.1))),
+            for name, config in (("full", run_to_the_end(small_box(quick, 0.1), "shear_box")),
                                  ("stopped", small_box(quick, 0.1)))}
     (full, full_record), (stopped, stopped_record) = runs["full"], runs["stopped"]
     assert full.travel_fraction.iloc[-1] >= 1.0 > stopped.travel_fraction.iloc[-1]

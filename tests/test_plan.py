@@ -360,7 +360,6 @@ def test_a_calibration_is_keyed_by_its_tests_templates(quick_raw, monkeypatch):
     assert base.calibration_key("yade") == keys["yade"]
 
 
-
 def test_the_yade_box_check_runs_its_own_seeds_at_each_stress_and_keys_no_calibration(quick_raw):
     same = plan_of(copy.deepcopy(quick_raw))
     unstopped = copy.deepcopy(quick_raw)
