@@ -16,26 +16,11 @@ import pandas as pd
 from calibration.loop import (Settings, best, converged, interval_within_tolerance, propose,
                               specimens_for_tolerance)
 from calibration.materials import micro_of, yade_material
-from calibration.mohr import fit_envelope
-from calibration.shear_box import fit_shear
+from calibration.peaks import (CHANGE_COLUMNS, EXTRA_PEAK_COLUMNS, PEAK_COLUMNS, change_between,
+                              fit_peaks)
 from dempipe.atomic import read_json, write_csv, write_json, write_text
 from dempipe.naming import readable_number
 from dempipe.soil_model import liggghts_material
-
-# each kind of virtual test's columns of a peak: (the stress applied, the peak)
-PEAK_COLUMNS = {
-    "triaxial": ("confining_pressure_pa", "peak_sigma1_pa"),
-    "shear_box": ("applied_normal_stress_pa", "peak_tau_pa"),
-}
-# what else a peak records: the shear box's fit uses the normal stress acting at the peak
-EXTRA_PEAK_COLUMNS = {"triaxial": (), "shear_box": ("normal_stress_at_peak_pa", "peak_at_end")}
-
-
-def fit_strength(strength: pd.DataFrame, test: str):
-    """Cohesion and friction angle from one iteration's peak strengths."""
-    if test == "triaxial":
-        return fit_envelope(strength.confining_pressure_pa, strength.peak_sigma1_pa)
-    return fit_shear(strength)
 
 
 def fit_iteration(strength_path, micro_path, fit_path, *, engine: str, test: str,
@@ -48,7 +33,7 @@ def fit_iteration(strength_path, micro_path, fit_path, *, engine: str, test: str
         "test": test,
         "iteration": iteration,
         **read_json(micro_path),
-        **fit_strength(strength, test).as_dict(),
+        **fit_peaks(strength, test).as_dict(),
         "peaks": strength[[*PEAK_COLUMNS[test], *EXTRA_PEAK_COLUMNS[test]]].to_dict(orient="records"),
         "target_cohesion_pa": target["cohesion_pa"],
         "target_friction_angle_deg": target["friction_angle_deg"],
@@ -89,10 +74,12 @@ def _parameter_columns(engine: str, micro: dict, sections: dict) -> dict:
 
 
 def history_table(fits: list[dict], engine: str, test: str, sections: dict) -> pd.DataFrame:
-    """The paper's Table 2 for this calibration: parameters and resulting c, phi per iteration."""
+    """The paper's Table 2 for this calibration: parameters and resulting c, phi per iteration,
+    and how far each iteration moved c and phi from the one before, with 95 % intervals, on
+    the specimens both ran (calibration.peaks.change_between; blank where none are shared)."""
     load, peak = PEAK_COLUMNS[test]
     rows = []
-    for fit in fits:
+    for before, fit in zip([{}, *fits], fits):
         micro = micro_of(fit)
         row = {"iteration": fit["iteration"], **micro, **_parameter_columns(engine, micro, sections)}
         # the mean peak of the specimens at each stress
@@ -106,6 +93,8 @@ def history_table(fits: list[dict], engine: str, test: str, sections: dict) -> p
         row.update({key: fit.get(key, float("nan")) for key in (
             "points", "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg",
             "friction_angle_ci95_deg", "converged")})
+        change = change_between(before, fit) or {}
+        row.update({key: change.get(key, float("nan")) for key in CHANGE_COLUMNS})
         rows.append(row)
     return pd.DataFrame(rows)
 

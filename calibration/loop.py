@@ -17,8 +17,11 @@ the search works on
 where asinh is logarithmic for large c and still defined for the small negative cohesions a
 fit can return. It is Broyden's method on y(x) - y_target from a diagonal Jacobian (dphi/dmu
 from INITIAL_PHI_SLOPE, d asinh(c/c_ref) / d ln k ~ 1), each row of it updated only by a change that
-lies outside its two fits' 95 % intervals (an update from noise divided by a small step is
-large and wrong: the Table 2 soil's loop overshot so, docs/physics.md), each step scaled
+lies outside its 95 % interval (an update from noise divided by a small step is large and
+wrong: the Table 2 soil's loop overshot so, docs/physics.md). The interval is that of the
+change itself, from the specimens the two rounds share (every round runs the same packings,
+so their peaks move together: calibration.peaks), and only without shared specimens the two
+fits' intervals in quadrature, four times wider on the paper soil. Each step is scaled
 down as a whole to |d mu| <= 0.15 and a factor of 5 in k, then kept inside the configured
 bounds. Convergence is judged on c and phi themselves.
 """
@@ -29,6 +32,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from calibration.peaks import change_between
 
 # dphi/dmu (deg per unit) the search starts from. Sliding friction: about 80 in the box
 # (measured on the YADE model). Rolling friction in the LIGGGHTS cell: 40 in 600-sphere cells
@@ -180,16 +185,22 @@ def _residual(entry: dict, target: dict, settings: Settings) -> np.ndarray:
 
 
 def _noise(before: dict, after: dict, target: dict, settings: Settings) -> np.ndarray:
-    """The 95 % half-widths of two fits in quadrature on _residual's axes (phi, c): a change
-    inside them carries no slope. nan where a fit has no interval (two points leave none)."""
+    """The 95 % half-widths of the change between two fits on _residual's axes (phi, c): a
+    change inside them carries no slope. Judged on the specimens both rounds ran where they
+    share some (calibration.peaks.change_between), else the two fits' half-widths in
+    quadrature; nan where neither gives an interval (two points leave none)."""
     reference = _cohesion_reference(target, settings)
 
-    def widths(entry):  # asinh's slope at the fitted c
-        return np.array([entry.get("friction_angle_ci95_deg", math.nan),
-                         entry.get("cohesion_ci95_pa", math.nan)
-                         / math.hypot(reference, entry["cohesion_pa"])])
+    def on_axes(phi_ci95: float, c_ci95: float, cohesion: float) -> np.ndarray:
+        return np.array([phi_ci95, c_ci95 / math.hypot(reference, cohesion)])  # asinh's slope
 
-    return np.hypot(widths(before), widths(after))
+    change = change_between(before, after)
+    if change is not None:
+        return on_axes(change["friction_angle_change_ci95_deg"],
+                       change["cohesion_change_ci95_pa"], after["cohesion_pa"])
+    return np.hypot(*(on_axes(entry.get("friction_angle_ci95_deg", math.nan),
+                              entry.get("cohesion_ci95_pa", math.nan), entry["cohesion_pa"])
+                      for entry in (before, after)))
 
 
 def jacobian(history: list[dict], target: dict, settings: Settings) -> np.ndarray:

@@ -79,6 +79,36 @@ def _line(x: np.ndarray, y: np.ndarray):
     return float(a), float(b), covariance, float(r_squared)
 
 
+def _triaxial_reading(n: float, intercept: float):
+    """phi (deg) and c of the line sigma1 = n sigma3 + intercept, with their gradients in
+    (n, intercept) for first-order propagation."""
+    phi = math.degrees(math.asin((n - 1.0) / (n + 1.0)))
+    cohesion = intercept / (2.0 * math.sqrt(n))
+    grad_phi = np.array([math.degrees(1.0 / ((n + 1.0) * math.sqrt(n))), 0.0])
+    grad_c = np.array([-intercept / (4.0 * n**1.5), 1.0 / (2.0 * math.sqrt(n))])
+    return phi, cohesion, grad_phi, grad_c
+
+
+def _coulomb_reading(slope: float, intercept: float):
+    """phi (deg) and c of the line tau = slope sigma + intercept, with their gradients."""
+    phi = math.degrees(math.atan(slope))
+    grad_phi = np.array([math.degrees(1.0 / (1.0 + slope**2)), 0.0])
+    return phi, intercept, grad_phi, np.array([0.0, 1.0])
+
+
+# how each kind of line reads as (phi, c): sigma1 against sigma3, or tau against sigma
+READINGS = {"triaxial": _triaxial_reading, "coulomb": _coulomb_reading}
+
+
+def _envelope(kind: str, slope: float, intercept: float, cov: np.ndarray, points: int,
+              r_squared: float) -> Envelope:
+    phi, cohesion, grad_phi, grad_c = READINGS[kind](slope, intercept)
+    return Envelope(cohesion=cohesion, friction_angle=phi,
+                    cohesion_se=float(math.sqrt(grad_c @ cov @ grad_c)),
+                    friction_angle_se=float(math.sqrt(grad_phi @ cov @ grad_phi)),
+                    points=points, r_squared=r_squared)
+
+
 def fit_envelope(sigma3, sigma1) -> Envelope:
     """Coulomb line touching the Mohr circles of failure states (sigma3, sigma1), in Pa."""
     s3, s1 = _points(sigma3, sigma1, "sigma3", "sigma1")
@@ -87,36 +117,39 @@ def fit_envelope(sigma3, sigma1) -> Envelope:
     n, intercept, cov, r2 = _line(s3, s1)
     if n <= 1.0:
         raise FitError(f"the fitted slope N = {n:.4g} <= 1 gives a friction angle outside 0-90 deg")
-    phi = math.asin((n - 1.0) / (n + 1.0))
-    cohesion = intercept / (2.0 * math.sqrt(n))
-    # first-order propagation through phi(N) and c(N, b)
-    dphi_dn = 1.0 / ((n + 1.0) * math.sqrt(n))
-    grad_c = np.array([-intercept / (4.0 * n**1.5), 1.0 / (2.0 * math.sqrt(n))])
-    return Envelope(
-        cohesion=cohesion,
-        friction_angle=math.degrees(phi),
-        cohesion_se=float(math.sqrt(grad_c @ cov @ grad_c)),
-        friction_angle_se=math.degrees(dphi_dn * math.sqrt(cov[0, 0])),
-        points=int(s3.size),
-        r_squared=r2,
-    )
+    return _envelope("triaxial", n, intercept, cov, int(s3.size), r2)
 
 
 def fit_coulomb(normal_stress, shear_stress) -> Envelope:
     """tau = c + sigma tan(phi) through shear-box peaks (normal stress, peak shear stress), Pa."""
     sigma, tau = _points(normal_stress, shear_stress, "normal_stress", "shear_stress")
     slope, cohesion, cov, r2 = _line(sigma, tau)
-    phi = math.atan(slope)
-    if not 0.0 < phi < math.pi / 2:
+    if not 0.0 < math.atan(slope) < math.pi / 2:
         raise FitError(f"the fitted slope tan(phi) = {slope:.4g} gives a friction angle outside 0-90 deg")
-    return Envelope(
-        cohesion=cohesion,
-        friction_angle=math.degrees(phi),
-        cohesion_se=float(math.sqrt(cov[1, 1])),
-        friction_angle_se=math.degrees(math.sqrt(cov[0, 0]) / (1.0 + slope**2)),
-        points=int(sigma.size),
-        r_squared=r2,
-    )
+    return _envelope("coulomb", slope, cohesion, cov, int(sigma.size), r2)
+
+
+FITS = {"triaxial": fit_envelope, "coulomb": fit_coulomb}
+
+
+def paired_change(kind: str, stress, before, after) -> dict:
+    """How the fitted (phi, c) change from peaks ``before`` to peaks ``after`` of the same
+    specimens at ``stress`` (``kind``: triaxial or coulomb), with the change's 95 % half-widths.
+    Each specimen's change of peak scatters far less than its peak does when both runs share
+    its packing, so the change is judged on the line through those changes (its covariance
+    read through the gradient at the ``after`` line, first order), not on the two fits'
+    intervals. NaN half-widths from fewer than three specimens."""
+    x, y0 = _points(stress, before, "stress", "before")
+    _, y1 = _points(stress, after, "stress", "after")
+    first, last = FITS[kind](x, y0), FITS[kind](x, y1)
+    *_, cov, _ = _line(x, y1 - y0)
+    slope, intercept, *_ = _line(x, y1)
+    change = _envelope(kind, slope, intercept, cov, int(x.size), math.nan)
+    return {"friction_angle_change_deg": last.friction_angle - first.friction_angle,
+            "cohesion_change_pa": last.cohesion - first.cohesion,
+            "friction_angle_change_ci95_deg": change.ci95(change.friction_angle_se),
+            "cohesion_change_ci95_pa": change.ci95(change.cohesion_se),
+            "points": change.points}
 
 
 def mohr_circle(sigma3: float, sigma1: float, points: int = 181) -> tuple[np.ndarray, np.ndarray]:

@@ -14,6 +14,7 @@ import pandas as pd
 
 from calibration.materials import read_micro, specimen, yade_material
 from calibration.mohr import fit_coulomb
+from calibration.peaks import fit_peaks
 from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, read_table, write_csv, write_json
 from dempipe.plan import CALIBRATION_TEMPLATES
@@ -301,17 +302,12 @@ def summarise_shear(curve: pd.DataFrame, applied_normal_stress: float,
 
 
 def shear_strength_table(runs, engine: str) -> pd.DataFrame:
-    """One row per run of ``engine``'s box, ``runs`` being (applied normal stress, curve path)
-    pairs (several specimens may share a stress), sorted by the stress."""
-    rows = [summarise_shear(read_shear_curve(path), stress, STRENGTH_WINDOW[engine])
-            for stress, path in runs]
+    """One row per run of ``engine``'s box, ``runs`` being (applied normal stress, packing
+    seed, curve path) triples (several specimens may share a stress), sorted by the stress."""
+    rows = [{**summarise_shear(read_shear_curve(path), stress, STRENGTH_WINDOW[engine]),
+             "seed": seed} for stress, seed, path in runs]
     return pd.DataFrame(rows).sort_values("applied_normal_stress_pa", ignore_index=True,
                                           kind="stable")
-
-
-def fit_shear(table: pd.DataFrame):
-    """The Coulomb line through the peaks, at the normal stress acting at each peak."""
-    return fit_coulomb(table.normal_stress_at_peak_pa, table.peak_tau_pa)
 
 
 def across_plane(table: pd.DataFrame) -> dict:
@@ -327,7 +323,7 @@ def across_plane(table: pd.DataFrame) -> dict:
 def tabulate_shear(runs, table_path, fit_path=None, *, engine: str) -> dict:
     table = shear_strength_table(runs, engine)
     write_csv(table_path, table)
-    fit = fit_shear(table).as_dict()
+    fit = fit_peaks(table, "shear_box").as_dict()
     if "edge_tau_at_peak_pa" in table:
         fit["across_plane"] = across_plane(table)
     if fit_path is not None:

@@ -18,9 +18,9 @@ import math
 
 import pandas as pd
 
-from calibration.iteration import fit_strength
 from calibration.liggghts_triaxial import cells_table
 from calibration.loop import tolerance_scale
+from calibration.peaks import fit_peaks
 from calibration.shear_box import shear_strength_table
 from calibration.triaxial import runs_table
 from dempipe.atomic import read_json, write_csv, write_json
@@ -32,15 +32,16 @@ TABLE_COLUMNS = ("test", "particles", "particle_factor", "specimen_side_largest_
                  "friction_angle_ci95_deg", "engine_time_s")
 
 
-def strength_table(test: str, runs: list[tuple[float, str]], provenance_paths) -> pd.DataFrame:
-    """The peaks of one test and size: ``runs`` are (stress, file) pairs, the file a YADE
+def strength_table(test: str, runs: list[tuple[float, int, str]],
+                   provenance_paths) -> pd.DataFrame:
+    """The peaks of one test and size: ``runs`` are (stress, seed, file) triples, the file a YADE
     triaxial run's summary.json, a LIGGGHTS cell's curve or a shear curve;
     ``provenance_paths`` the runs' records, in the same order (a cell's pressure, seed and
     porosity are read from its record)."""
     if test == "liggghts_triaxial":
-        return cells_table([(path, record) for (_, path), record in zip(runs, provenance_paths)])
+        return cells_table([(path, record) for (*_, path), record in zip(runs, provenance_paths)])
     if TESTS[test][1] == "triaxial":
-        return runs_table([path for _, path in runs])
+        return runs_table([path for *_, path in runs])
     return shear_strength_table(runs, TESTS[test][0])
 
 
@@ -53,7 +54,7 @@ def specimen_side(test: str, table: pd.DataFrame, particles: int, particle_dict:
     return shear_box_geometry(particle_dict, particles)["side"]
 
 
-def write_size_fit(test: str, runs: list[tuple[float, str]], provenance_paths, table_path,
+def write_size_fit(test: str, runs: list[tuple[float, int, str]], provenance_paths, table_path,
                    fit_path, *, particles: int, particle_factor: float,
                    particle_dict: dict) -> dict:
     """One test at one size: its peaks table and pooled Coulomb fit, and the engine time of
@@ -63,7 +64,7 @@ def write_size_fit(test: str, runs: list[tuple[float, str]], provenance_paths, t
     side = specimen_side(test, table, particles, particle_dict)
     fit = {"test": test, "particles": particles, "particle_factor": particle_factor,
            "specimen_side_largest_diameters": side / (2 * particle_dict["radius_max_m"]),
-           **fit_strength(table, TESTS[test][1]).as_dict(),
+           **fit_peaks(table, TESTS[test][1]).as_dict(),
            "engine_time_s": sum(read_json(p)["wall_time_s"] for p in provenance_paths)}
     write_json(fit_path, fit)
     return fit

@@ -332,13 +332,14 @@ class Plan:
         keys = {"yade": ("particles", "contact", "bond"), "liggghts": ("contact", "liggghts_soil")}
         return {key: self.cfg[key] for key in keys[engine]}
 
-    def size_runs(self, test: str, particles) -> list[tuple[float, str]]:
-        """(stress, result file) of every specimen of one test and size in the size study."""
+    def size_runs(self, test: str, particles) -> list[tuple[float, int, str]]:
+        """(stress, packing seed, result file) of every specimen of one test and size in the
+        size study."""
         folder = {"yade_triaxial": self.iteration_dir("yade", 0),
                   "liggghts_shear_box": self.iteration_dir("liggghts", 0),
                   "liggghts_triaxial": self.iteration_dir("liggghts", 0),
                   "yade_shear_box": f"{self.out}/shear_box/start"}[test]
-        return [(info["stress"], f"{folder}/{name}/{SPECIMEN_RESULT[test]}")
+        return [(info["stress"], info["seed"], f"{folder}/{name}/{SPECIMEN_RESULT[test]}")
                 for name, info in self.size_specimens[test][int(particles)].items()]
 
     def size_factor(self, test: str, particles) -> float:
@@ -348,7 +349,7 @@ class Plan:
     def size_run_provenance(self, test: str, particles) -> list[str]:
         """The provenance record beside each of ``size_runs``' result files."""
         return [str(Path(path).with_name("provenance.json"))
-                for _, path in self.size_runs(test, particles)]
+                for *_, path in self.size_runs(test, particles)]
 
     @functools.cached_property
     def size_fits(self) -> list[str]:

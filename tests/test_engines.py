@@ -13,9 +13,9 @@ from calibration.liggghts_triaxial import read_curve as read_liggghts_curve
 from calibration.liggghts_triaxial import run_liggghts_triaxial, summarise_run
 from calibration.materials import initial_micro, yade_material
 from calibration.mohr import fit_envelope
-from calibration.shear_box import (STRENGTH_WINDOW, fit_shear, read_shear_curve,
-                                   render_liggghts_shear_box, shear_box_context,
-                                   summarise_shear)
+from calibration.peaks import fit_peaks
+from calibration.shear_box import (STRENGTH_WINDOW, read_shear_curve, render_liggghts_shear_box,
+                                   shear_box_context, summarise_shear)
 from calibration.triaxial import read_curve, summarise_curve, triaxial_context
 from dempipe import contact
 from dempipe.atomic import read_json, read_print_table, write_json
@@ -461,7 +461,7 @@ def test_liggghts_shear_box_gives_a_coulomb_strength(tmp_path, quick):
               f"{force.quantile(0.95) / (stress * side**2):.3f} (5-95 %)")
         assert force.median() == pytest.approx(stress * side**2, rel=0.05)
         rows[stress] = summarise_shear(curve, stress, STRENGTH_WINDOW["liggghts"])
-    fit = fit_shear(pd.DataFrame(list(rows.values())))
+    fit = fit_peaks(pd.DataFrame(list(rows.values())), "shear_box")
     low, *_, high = sorted(rows)
     assert 0 < rows[low]["peak_tau_pa"] < rows[high]["peak_tau_pa"]
     # a frictional, cohesive soil: not a fluid, not a rock

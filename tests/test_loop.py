@@ -1,4 +1,5 @@
-"""The calibration loop's decisions, on a synthetic response (not engine results).
+"""The calibration loop's decisions, on a synthetic response (not engine results), and on the
+paper soil's measured YADE rounds (tests/data).
 
 The synthetic soil mimics what the YADE model showed: phi rises with friction and a little
 with bond strength, cohesion grows as a power of the bond-strength scale above a threshold
@@ -11,8 +12,8 @@ import math
 
 import pytest
 
-from calibration.loop import (Settings, best, converged, loop_ends, propose, score,
-                              specimens_for_tolerance)
+from calibration.loop import (Settings, best, converged, interval_within_tolerance, loop_ends,
+                              propose, score, specimens_for_tolerance)
 
 SETTINGS = Settings(friction_angle_tolerance_deg=1.0, cohesion_tolerance_fraction=0.1,
                     phi_parameter_min=0.05, phi_parameter_max=1.5, strength_scale_min=1e-4,
@@ -270,3 +271,44 @@ def test_the_cell_is_calibrated_by_stepping_its_rolling_friction():
     # stepping sliding friction, 8 deg takes more than four rounds of at most 0.15 each
     history, done = calibrate_cell(SETTINGS)
     assert not done and all(entry["rolling_friction"] == 0.9 for entry in history), history
+
+
+def measured_rounds() -> dict[str, dict]:
+    """The paper soil's three measured YADE rounds (tests/data/README.md) as the loop reads
+    them: micro-parameters, the pooled fit and the peaks with their seeds."""
+    import pandas as pd
+
+    from calibration.peaks import fit_peaks
+    from tests.conftest import ROOT
+
+    table = pd.read_csv(ROOT / "tests" / "data" / "paper_yade_rounds.csv")
+    return {name: {"test": "triaxial", "friction": float(peaks.friction.iloc[0]),
+                   "strength_scale": float(peaks.strength_scale.iloc[0]),
+                   **fit_peaks(peaks, "triaxial").as_dict(),
+                   "peaks": peaks[["confining_pressure_pa", "seed", "peak_sigma1_pa"]]
+                   .to_dict(orient="records")}
+            for name, peaks in table.groupby("round", sort=False)}
+
+
+def test_on_the_paper_soils_measured_rounds_the_loop_places_the_hand_made_secant():
+    from calibration.peaks import change_between
+
+    target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
+    rounds = measured_rounds()
+    start, proposal, secant = rounds["start"], rounds["proposal"], rounds["secant"]
+    assert propose([start], target, SETTINGS) == {key: proposal[key]
+                                                  for key in ("friction", "strength_scale")}
+    # the step moved phi by -0.56 deg: inside the two fits' intervals in quadrature
+    # (+-1.06 deg), outside the +-0.26 deg of the change on the 78 specimens both ran
+    change = change_between(start, proposal)
+    quadrature = math.hypot(start["friction_angle_ci95_deg"], proposal["friction_angle_ci95_deg"])
+    assert (change["friction_angle_change_ci95_deg"] < abs(change["friction_angle_change_deg"])
+            < quadrature)
+    # so both rows are updated, and the loop's next round lands where the secant between the
+    # two rounds was placed by hand (friction 0.41976, bonds x 21.854), measured there with
+    # both intervals inside the tolerance; judged on the fits' intervals it stepped back
+    # almost to the start (friction 0.4211, bonds x 21.63)
+    micro = propose([start, proposal], target, SETTINGS)
+    assert micro["friction"] == pytest.approx(secant["friction"], abs=5e-4)
+    assert micro["strength_scale"] == pytest.approx(secant["strength_scale"], rel=5e-3)
+    assert interval_within_tolerance(secant, target, SETTINGS)

@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from calibration.mohr import FitError, fit_coulomb, fit_envelope, mohr_circle
+from calibration.mohr import FitError, fit_coulomb, fit_envelope, mohr_circle, paired_change
 
 
 def failure_sigma1(sigma3, cohesion, phi_deg):
@@ -95,3 +95,39 @@ def test_mohr_circle_spans_sigma3_to_sigma1():
     sigma, tau = mohr_circle(10e3, 30e3)
     assert sigma.min() == pytest.approx(10e3) and sigma.max() == pytest.approx(30e3)
     assert tau.max() == pytest.approx(10e3) and tau.min() >= -1e-9
+
+
+def test_a_change_on_shared_packings_is_judged_on_the_changes_of_their_peaks():
+    """Synthetic specimens: each packing's peak carries its own offset (sd 1.5 kPa) in both
+    rounds, and each run a small noise of its own (sd 0.3 kPa)."""
+    rng = np.random.default_rng(7)
+    sigma3 = np.repeat([1e3, 4e3, 10e3], 13)
+    misses, ratios = [], []
+    for _ in range(200):
+        packing = 1.5e3 * rng.standard_normal(sigma3.size)
+        before, after = ((failure_sigma1(sigma3, c, phi) + packing
+                          + 300.0 * rng.standard_normal(sigma3.size))
+                         for c, phi in ((6900.0, 32.3), (7200.0, 31.8)))
+        change = paired_change("triaxial", sigma3, before, after)
+        misses.append((abs(change["friction_angle_change_deg"] + 0.5)
+                       > change["friction_angle_change_ci95_deg"],
+                       abs(change["cohesion_change_pa"] - 300.0)
+                       > change["cohesion_change_ci95_pa"]))
+        fits = [fit_envelope(sigma3, peaks) for peaks in (before, after)]
+        ratios.append(math.hypot(*(fit.ci95(fit.friction_angle_se) for fit in fits))
+                      / change["friction_angle_change_ci95_deg"])
+    miss_rate = np.mean(misses, axis=0)
+    assert (miss_rate < 0.1).all(), miss_rate  # 95 % intervals: about 5 % misses
+    # the two fits' intervals in quadrature are about sqrt(2 (1.5^2 + 0.3^2)) / (0.3 sqrt(2))
+    # = 5.1 times wider
+    assert 4.0 < np.median(ratios) < 6.5, np.median(ratios)
+
+
+def test_a_shear_box_change_reads_its_coulomb_line():
+    sigma = np.repeat([1e3, 4e3, 10e3], 3)
+    before, after = (c + sigma * math.tan(math.radians(phi)) for c, phi in ((5000.0, 50.0),
+                                                                           (5400.0, 51.0)))
+    change = paired_change("coulomb", sigma, before, after)
+    assert change["friction_angle_change_deg"] == pytest.approx(1.0)
+    assert change["cohesion_change_pa"] == pytest.approx(400.0)
+    assert change["friction_angle_change_ci95_deg"] == pytest.approx(0.0, abs=1e-6)

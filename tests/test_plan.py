@@ -244,10 +244,10 @@ def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
     assert set(plan.size_specimens["yade_triaxial"][own]) == set(plan.specimens["yade"])
     assert len(plan.size_fits) == 3 * 3
     runs = plan.size_runs("yade_shear_box", 2 * quick_raw["shear_box"]["specimen_particles"])
-    assert all(path.startswith("results/x/shear_box/start/particles~") for _, path in runs)
+    assert all(path.startswith("results/x/shear_box/start/particles~") for *_, path in runs)
     # each run's provenance record (its engine time) lies beside its result
     provenance = plan.size_run_provenance("yade_shear_box", 2 * quick_raw["shear_box"]["specimen_particles"])
-    assert [p.rsplit("/", 1)[0] for p in provenance] == [path.rsplit("/", 1)[0] for _, path in runs]
+    assert [p.rsplit("/", 1)[0] for p in provenance] == [path.rsplit("/", 1)[0] for *_, path in runs]
     assert all(p.endswith("/provenance.json") for p in provenance)
     starts = {name.removeprefix("start/") for name in plan.box_runs if name.startswith("start/")}
     assert starts == {name for runs in plan.size_specimens["yade_shear_box"].values() for name in runs}

@@ -124,7 +124,7 @@ if PLAN.calibration_tests["liggghts"] == "liggghts_shear_box":
         log:
             f"{OUT}/logs/liggghts_strength/iter{{iteration}}.log",
         run:
-            logged(log[0], rule, tabulate_shear, [(PLAN.specimens["liggghts"][name]["stress"], input[name]) for name in PLAN.specimens["liggghts"]], output.table, engine="liggghts")
+            logged(log[0], rule, tabulate_shear, [(info["stress"], info["seed"], input[name]) for name, info in PLAN.specimens["liggghts"].items()], output.table, engine="liggghts")
 
 else:
 

@@ -40,7 +40,7 @@ rule shear_box_fit:
             log[0],
             rule,
             tabulate_shear,
-            [(PLAN.box_checks[name]["stress"], input[name]) for name in PLAN.box_checks],
+            [(info["stress"], info["seed"], input[name]) for name, info in PLAN.box_checks.items()],
             output.table,
             output.fit,
             engine="yade",

@@ -7,7 +7,7 @@ from calibration.size_study import write_size_fit, write_size_study
 
 rule size_fit:
     input:
-        runs=lambda wildcards: [path for _, path in PLAN.size_runs(wildcards.size_test, wildcards.particles)],
+        runs=lambda wildcards: [path for *_, path in PLAN.size_runs(wildcards.size_test, wildcards.particles)],
         provenance=lambda wildcards: PLAN.size_run_provenance(wildcards.size_test, wildcards.particles),
     output:
         table=f"{OUT}/size_study/{{size_test}}/particles~{{particles}}/strength.csv",
