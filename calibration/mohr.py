@@ -7,7 +7,10 @@ state (sigma3, sigma1) exactly when sigma1 = N sigma3 + 2 c sqrt(N), N = tan^2(4
 Standard errors come from the regression's covariance (first-order propagation), and 95 %
 intervals are t(0.975, n - 2) of them; two points determine the line exactly and leave no
 error estimate (NaN). With several specimens (packing seeds) per stress, the points are every
-specimen's peak: the pooled fit's interval carries the specimen-to-specimen scatter.
+specimen's peak: the pooled fit's interval carries the specimen-to-specimen scatter. Two
+fits through the same specimens (each packing run twice, with other micro-parameters)
+differ, to first order, by the line through the specimens' changes of peak
+(``paired_change``), whose interval carries only the scatter of those changes.
 """
 
 from __future__ import annotations
