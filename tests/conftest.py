@@ -1,4 +1,5 @@
-"""Shared fixtures: configs as plain dicts, and the repository root."""
+"""Shared fixtures: configs as plain dicts, measured engine outputs (tests/data), and the
+repository root."""
 
 from __future__ import annotations
 
@@ -46,3 +47,20 @@ def raw(paper_raw) -> dict:
 @pytest.fixture(scope="session")
 def quick() -> dict:
     return load_config(ROOT / "config" / "quick.yaml")
+
+
+@pytest.fixture(scope="session")
+def paper_yade_rounds() -> dict[str, dict]:
+    """The paper soil's three measured YADE rounds (tests/data/README.md) as the loop reads
+    them: micro-parameters, the pooled fit and the peaks with their seeds."""
+    import pandas as pd
+
+    from calibration.peaks import fit_peaks
+
+    table = pd.read_csv(ROOT / "tests" / "data" / "paper_yade_rounds.csv")
+    return {name: {"test": "triaxial", "friction": float(peaks.friction.iloc[0]),
+                   "strength_scale": float(peaks.strength_scale.iloc[0]),
+                   **fit_peaks(peaks, "triaxial").as_dict(),
+                   "peaks": peaks[["confining_pressure_pa", "seed", "peak_sigma1_pa"]]
+                   .to_dict(orient="records")}
+            for name, peaks in table.groupby("round", sort=False)}

@@ -273,29 +273,12 @@ def test_the_cell_is_calibrated_by_stepping_its_rolling_friction():
     assert not done and all(entry["rolling_friction"] == 0.9 for entry in history), history
 
 
-def measured_rounds() -> dict[str, dict]:
-    """The paper soil's three measured YADE rounds (tests/data/README.md) as the loop reads
-    them: micro-parameters, the pooled fit and the peaks with their seeds."""
-    import pandas as pd
-
-    from calibration.peaks import fit_peaks
-    from tests.conftest import ROOT
-
-    table = pd.read_csv(ROOT / "tests" / "data" / "paper_yade_rounds.csv")
-    return {name: {"test": "triaxial", "friction": float(peaks.friction.iloc[0]),
-                   "strength_scale": float(peaks.strength_scale.iloc[0]),
-                   **fit_peaks(peaks, "triaxial").as_dict(),
-                   "peaks": peaks[["confining_pressure_pa", "seed", "peak_sigma1_pa"]]
-                   .to_dict(orient="records")}
-            for name, peaks in table.groupby("round", sort=False)}
-
-
-def test_on_the_paper_soils_measured_rounds_the_loop_places_the_hand_made_secant():
+def test_on_the_paper_soils_measured_rounds_the_loop_places_the_hand_made_secant(
+        paper_yade_rounds):
     from calibration.peaks import change_between
 
     target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
-    rounds = measured_rounds()
-    start, proposal, secant = rounds["start"], rounds["proposal"], rounds["secant"]
+    start, proposal, secant = (paper_yade_rounds[name] for name in ("start", "proposal", "secant"))
     assert propose([start], target, SETTINGS) == {key: proposal[key]
                                                   for key in ("friction", "strength_scale")}
     # the step moved phi by -0.56 deg: inside the two fits' intervals in quadrature

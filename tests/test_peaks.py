@@ -6,12 +6,10 @@ from __future__ import annotations
 import pytest
 
 from calibration.peaks import change_between
-from tests.test_loop import measured_rounds
 
 
-def test_specimens_are_paired_on_their_stress_and_seed_not_on_their_order():
-    rounds = measured_rounds()
-    start, proposal = rounds["start"], rounds["proposal"]
+def test_specimens_are_paired_on_their_stress_and_seed_not_on_their_order(paper_yade_rounds):
+    start, proposal = paper_yade_rounds["start"], paper_yade_rounds["proposal"]
     # the proposal's peaks reversed, its seed-1 specimens left out
     kept = [peak for peak in reversed(proposal["peaks"]) if peak["seed"] != 1]
     change = change_between(start, {**proposal, "peaks": kept})
@@ -20,9 +18,8 @@ def test_specimens_are_paired_on_their_stress_and_seed_not_on_their_order():
     assert change["points"] == 75 and change == pytest.approx(expected)
 
 
-def test_rounds_without_seeds_or_of_another_test_are_not_paired():
-    rounds = measured_rounds()
-    start, proposal = rounds["start"], rounds["proposal"]
+def test_rounds_without_seeds_or_of_another_test_are_not_paired(paper_yade_rounds):
+    start, proposal = paper_yade_rounds["start"], paper_yade_rounds["proposal"]
     unnamed = [{key: value for key, value in peak.items() if key != "seed"}
                for peak in proposal["peaks"]]
     assert change_between(start, {**proposal, "peaks": unnamed}) is None
@@ -35,11 +32,11 @@ def test_rounds_without_seeds_or_of_another_test_are_not_paired():
     assert change_between(start, {**proposal, "peaks": proposal["peaks"][-3:]}) is None
 
 
-def test_the_history_gives_each_rounds_change_with_its_interval(quick):
+def test_the_history_gives_each_rounds_change_with_its_interval(quick, paper_yade_rounds):
     from calibration.iteration import history_table
 
-    rounds = measured_rounds()
-    fits = [{**rounds[name], "iteration": n} for n, name in enumerate(("start", "proposal"))]
+    fits = [{**paper_yade_rounds[name], "iteration": n}
+            for n, name in enumerate(("start", "proposal"))]
     table = history_table(fits, "yade", "triaxial",
                           {key: quick[key] for key in ("particles", "contact", "bond")})
     assert table.friction_angle_change_deg.isna().tolist() == [True, False]
