@@ -381,6 +381,16 @@ properties:
         type: array
         minItems: 1
         items: {type: integer, minimum: 1, maximum: 100}
+      liggghts_specimens_per_stress:
+        description: >-
+          The LIGGGHTS calibration's own specimens (seeds seed, seed + 1, ...), one count per
+          stress of its test (triaxial.confining_pressures_pa in the cell,
+          shear_box.normal_stresses_pa in the box), where it takes others than
+          specimens_per_stress; no part of the YADE key. Its check (liggghts_triaxial) starts
+          at the seed after the largest count. The size study keeps specimens_per_stress.
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 1, maximum: 100}
       converged_when:
         description: >-
           When an iteration counts as converged and the loop stops. estimate: its c and phi

@@ -21,7 +21,7 @@ import yaml
 from dempipe.geometry import GeometryError, SweepGeometry
 from dempipe.specimen_size import shear_box_rate
 from dempipe.sweep import TOOL_PREFIX, label, with_values
-from dempipe.virtual_tests import TESTS, calibration_test, size_study_tests
+from dempipe.virtual_tests import ENGINE_SPECIMENS, TESTS, calibration_test, size_study_tests
 
 REPOSITORY = Path(__file__).resolve().parent.parent
 SCHEMA_PATH = REPOSITORY / "config" / "schema.yaml"
@@ -188,11 +188,14 @@ def _cross_checks(config: dict) -> list[str]:
                         ("shear_box.normal_stresses_pa", config["shear_box"]["normal_stresses_pa"])):
         if any(b_ <= a for a, b_ in zip(values, values[1:])):
             problems.append(f"{key}: value {values} is not allowed; allowed: strictly increasing values")
-    counts = config["calibration"].get("yade_specimens_per_stress")
-    if counts is not None and len(counts) != len(t["confining_pressures_pa"]):
-        problems.append(f"calibration.yade_specimens_per_stress: value {counts} has "
-                        f"{len(counts)} counts for {len(t['confining_pressures_pa'])} "
-                        f"triaxial.confining_pressures_pa; allowed: one count per pressure")
+    for engine, key in ENGINE_SPECIMENS.items():
+        counts = config["calibration"].get(key)
+        _, section, stresses_key, _ = TESTS[calibration_test(config, engine)]
+        stresses = config[section][stresses_key]
+        if counts is not None and len(counts) != len(stresses):
+            problems.append(f"calibration.{key}: value {counts} has {len(counts)} counts for "
+                            f"{len(stresses)} {section}.{stresses_key}; allowed: one count "
+                            "per stress")
     problems += _calibration_checks(config["calibration"], config["contact"])
     problems += _phi_parameter_checks(config["liggghts_soil"])
     problems += _liggghts_soil_checks(config["contact"])

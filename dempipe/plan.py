@@ -21,8 +21,8 @@ from dempipe.naming import run_name
 from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
-from dempipe.virtual_tests import (CELL_PARTICLES, TESTS, YADE_BOX_CHECKS, YADE_STOP,
-                                   calibration_test, section_of, size_study_tests)
+from dempipe.virtual_tests import (CELL_PARTICLES, ENGINE_SPECIMENS, TESTS, YADE_BOX_CHECKS,
+                                   YADE_STOP, calibration_test, section_of, size_study_tests)
 
 ENGINES = ("yade", "liggghts")
 # the file a finished specimen of each virtual test leaves
@@ -40,11 +40,9 @@ CALIBRATION_SECTIONS = {
 CALIBRATION_TEMPLATES = {"yade_triaxial": "yade/triaxial.py.j2",
                          "liggghts_shear_box": "liggghts/shear_box.in.j2",
                          "liggghts_triaxial": "liggghts/triaxial.in.j2"}
-# the YADE calibration's own specimen counts (calibration_specimens)
-YADE_SPECIMENS = "yade_specimens_per_stress"
 # calibration keys that steer the YADE loop alone: a change to one leaves the LIGGGHTS soil
 YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_min",
-                  "bond_strength_scale_max", YADE_SPECIMENS)
+                  "bond_strength_scale_max", ENGINE_SPECIMENS["yade"])
 # limits that only validate a config: a change to one runs nothing differently
 CHECK_ONLY_KEYS = ("max_inertial_number",)
 # choices left out of the key at their defaults: calibrations made before the choice existed
@@ -79,13 +77,11 @@ def particle_counts(config: dict, test: str) -> list[int]:
 
 
 def calibration_specimens(config: dict, engine: str) -> int | list[int]:
-    """Specimens per stress in an engine's calibration: YADE's own counts where given, one
-    per confining pressure (its runs are cheap enough for the dozens a narrow interval
-    takes), else the shared count."""
+    """Specimens per stress in an engine's calibration: its own counts where given, one per
+    stress of its test (most at the ends of the stress range, which fix phi), else the
+    shared count."""
     calibration = config["calibration"]
-    if engine == "yade":
-        return calibration.get(YADE_SPECIMENS, calibration["specimens_per_stress"])
-    return calibration["specimens_per_stress"]
+    return calibration.get(ENGINE_SPECIMENS[engine], calibration["specimens_per_stress"])
 
 
 def specimens(config: dict, test: str, particles: int | None = None,
@@ -121,6 +117,7 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
         if not isinstance(values, dict):
             return values
         left_out = CHECK_ONLY_KEYS + {("liggghts", "calibration"): YADE_LOOP_KEYS,
+                                      ("yade", "calibration"): (ENGINE_SPECIMENS["liggghts"],),
                                       ("yade", "triaxial"): (CELL_PARTICLES,),
                                       ("liggghts", "triaxial"): (YADE_STOP,),
                                       ("liggghts", "shear_box"): (YADE_STOP, YADE_BOX_CHECKS)
@@ -259,7 +256,8 @@ class Plan:
         calibrated in the cell, seeds its calibration did not use."""
         first = self.cfg["seed"]
         if self.calibration_tests["liggghts"] == "liggghts_triaxial":
-            first += calibration_specimens(self.cfg, "liggghts")
+            counts = calibration_specimens(self.cfg, "liggghts")
+            first += max(counts) if isinstance(counts, list) else counts
         seeds = range(first, first + self.cfg["liggghts_triaxial"]["specimens_per_stress"])
         return {f"{name}/{run_name(seed=seed)}": {"stress": pressure, "seed": seed}
                 for name, pressure in self.pressures.items() for seed in seeds}

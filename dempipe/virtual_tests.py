@@ -19,6 +19,10 @@ YADE_STOP = "yade_stop_after_drop"
 # the shear_box section's count of YADE boxes at each normal stress in the check of the
 # calibrated material
 YADE_BOX_CHECKS = "yade_check_specimens_per_stress"
+# the calibration section's own specimen counts of each engine's calibration, one per stress
+# of its test, where it takes other counts than calibration.specimens_per_stress
+ENGINE_SPECIMENS = {"yade": "yade_specimens_per_stress",
+                    "liggghts": "liggghts_specimens_per_stress"}
 
 
 def section_of(config: dict, test: str) -> dict:

@@ -179,7 +179,15 @@ def test_yaml_number_without_dot_gets_a_hint(tmp_path, paper_raw):
      r"triaxial\.loading: value 'plane_strain' needs triaxial\.boundary 'periodic', not 'walls'"),
     (lambda c: c["calibration"].update(yade_specimens_per_stress=[8, 8]),
      r"calibration\.yade_specimens_per_stress: value \[8, 8\] has 2 counts for 3 "
-     r"triaxial\.confining_pressures_pa; allowed: one count per pressure"),
+     r"triaxial\.confining_pressures_pa; allowed: one count per stress"),
+    (lambda c: c["calibration"].update(liggghts_specimens_per_stress=[8, 8]),
+     r"calibration\.liggghts_specimens_per_stress: value \[8, 8\] has 2 counts for 3 "
+     r"triaxial\.confining_pressures_pa; allowed: one count per stress"),
+    (lambda c: (c["calibration"].update(liggghts_specimens_per_stress=[8, 8, 8]),
+                c["liggghts_soil"].update(calibration_test="shear_box"),
+                c["shear_box"].update(normal_stresses_pa=[1000, 10000])),
+     r"calibration\.liggghts_specimens_per_stress: value \[8, 8, 8\] has 3 counts for 2 "
+     r"shear_box\.normal_stresses_pa; allowed: one count per stress"),
 ])
 def test_cross_checks(raw, change, message):
     change(raw)

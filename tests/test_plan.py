@@ -212,26 +212,28 @@ def test_the_liggghts_cell_can_be_larger_than_yades_specimen_and_keys_only_its_c
     assert plan.calibration_key("yade") == same.calibration_key("yade")
 
 
-def test_yades_calibration_can_take_its_own_specimens_at_each_pressure_and_keys_only_them(quick_raw):
+@pytest.mark.parametrize("engine, other", [("yade", "liggghts"), ("liggghts", "yade")])
+def test_each_calibration_can_take_its_own_specimens_at_each_pressure_and_keys_only_them(
+        quick_raw, engine, other):
     quick_raw["liggghts_soil"]["calibration_test"] = "triaxial"
     quick_raw["size_study"] = {"particle_factors": [1, 2], "tests": ["yade_triaxial"]}
     same = plan_of(copy.deepcopy(quick_raw))
     shared = quick_raw["calibration"]["specimens_per_stress"]
     pressures = quick_raw["triaxial"]["confining_pressures_pa"]
-    counts = [shared + 4, shared, shared + 2][:len(pressures)]
-    quick_raw["calibration"]["yade_specimens_per_stress"] = counts
+    counts = [shared + 2, shared + 4, shared][:len(pressures)]
+    quick_raw["calibration"][f"{engine}_specimens_per_stress"] = counts
     plan = plan_of(quick_raw)
     for pressure, count in zip(pressures, counts):
-        seeds = [i["seed"] for i in plan.specimens["yade"].values() if i["stress"] == pressure]
+        seeds = [i["seed"] for i in plan.specimens[engine].values() if i["stress"] == pressure]
         assert seeds == list(range(quick_raw["seed"], quick_raw["seed"] + count))
-    liggghts_seeds = {i["seed"] for i in plan.specimens["liggghts"].values()}
-    assert len(plan.specimens["liggghts"]) == shared * len(pressures)
-    assert len(liggghts_seeds) == shared
-    # the LIGGGHTS check and the size study keep the shared count
-    assert plan.liggghts_triaxial_runs == same.liggghts_triaxial_runs
+    assert plan.specimens[other] == same.specimens[other]
     assert plan.size_specimens == same.size_specimens
-    assert plan.calibration_key("yade") != same.calibration_key("yade")
-    assert plan.calibration_key("liggghts") == same.calibration_key("liggghts")
+    # the LIGGGHTS check takes the seeds after the calibration's largest count, its own count
+    check_seeds = sorted({i["seed"] for i in plan.liggghts_triaxial_runs.values()})
+    first = quick_raw["seed"] + (max(counts) if engine == "liggghts" else shared)
+    assert check_seeds == list(range(first, first + quick_raw["liggghts_triaxial"]["specimens_per_stress"]))
+    assert plan.calibration_key(engine) != same.calibration_key(engine)
+    assert plan.calibration_key(other) == same.calibration_key(other)
 
 
 def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
