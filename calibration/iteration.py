@@ -9,6 +9,7 @@ stress against normal stress).
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pandas as pd
@@ -126,6 +127,14 @@ def interval_words(inside: bool, needed: int | None, specimens: int) -> str:
             "beyond it")
 
 
+def _cell(value):
+    """A history table's cell for a reader: numbers to four figures, blank where a round has
+    no value (round 0 has no change from a round before)."""
+    if not isinstance(value, float):
+        return value
+    return "" if math.isnan(value) else readable_number(value)
+
+
 def write_history(fit_paths, history_csv, history_md, material_path, *, engine: str, test: str,
                   target: dict, settings: Settings, sections: dict) -> dict:
     """History as CSV and Markdown, and the chosen material (best iteration) as JSON.
@@ -143,8 +152,8 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
                            f"target: c = {target['cohesion_pa']:.4g} Pa, "
                            f"phi = {target['friction_angle_deg']:.4g} deg; {target['source']}; "
                            f"converged: {converged_means})\n\n"
-                           + table.map(lambda v: readable_number(v) if isinstance(v, float) else v)
-                           .to_markdown(index=False, disable_numparse=True) + "\n"
+                           + table.map(_cell).to_markdown(index=False, disable_numparse=True)
+                           + "\n"
                            + f"\nChosen: iteration {chosen['iteration']}"
                            + (" (converged)" if chosen["converged"] else
                               " (NOT converged: closest to the target)")

@@ -209,6 +209,8 @@ def test_history_and_material_files_from_synthetic_fits(tmp_path):
     assert material["specimens_for_tolerance"] == 15
     text = (tmp_path / "h.md").read_text()
     assert "15080" in text and "e+04" not in text
+    # rounds without a change from the one before (no shared specimens) leave it blank
+    assert "nan" not in text
     assert "Chosen: iteration 2 (converged)" in text and "do NOT lie" in text
     assert "about 15 specimens would narrow them" in text
     assert material["cohesion_tolerance_pa"] == pytest.approx(706.5)
