@@ -91,6 +91,7 @@ calibration:
     strength_scale: 21.853768191490232
   specimens_per_stress: 6
   yade_specimens_per_stress: [39, 6, 33]
+  liggghts_specimens_per_stress: [20, 3, 30]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
   # As config/paper.yaml: calibrated in the periodic triaxial cell, stepping rolling friction.

@@ -123,7 +123,8 @@ calibration:
   start:
     friction: 0.41975910772322444
     strength_scale: 21.853768191490232
-  # Six packings per stress in both engines. With three, the 95 % intervals were YADE
+  # Six packings per stress: the size study's count (each engine's calibration takes its own
+  # counts below). With three, the 95 % intervals were YADE
   # c +- 764 Pa, phi +- 2.13 deg and LIGGGHTS (400-sphere box) +- 1505 Pa, +- 7.37 deg
   # (tolerance 706 Pa, 1 deg); with six, +- 741 Pa, +- 2.07 deg and +- 1071 Pa, +- 5.45 deg:
   # seeds 4-6 scatter more than 1-3 did, so three understated the scatter. The 1600-sphere
@@ -136,6 +137,13 @@ calibration:
   # was put at +- 0.70-0.73 deg for 1615 s (20 at each: +- 0.94 for 1112 s); the 78 read phi
   # +- 0.73 deg in 1508 s of engine time (measured, docs/physics.md)
   yade_specimens_per_stress: [39, 6, 33]
+  # The LIGGGHTS calibration's: 20, 3 and 30 cells at 1, 4 and 10 kPa. Six at each (18 cells,
+  # 3147 s of engine time) read phi +- 1.81 deg. From each stress's scatter of sigma1 (sd
+  # 1644, 2190, 2023 Pa over 27 cells) and cost (280, 150, 97 s a cell: the 1 kPa cells load
+  # slowest) this design was put at +- 0.91 deg for 8960 s; the 53 read c = 7392 +- 397 Pa,
+  # phi = 31.35 +- 0.97 deg in 8792 s, both half-widths under the tolerance (measured,
+  # docs/physics.md)
+  liggghts_specimens_per_stress: [20, 3, 30]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
   # Calibrated in the target's own test, the periodic triaxial cell of the `triaxial` section
@@ -152,7 +160,9 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # cells that soil read c = 6382 +- 802 Pa, phi = 33.63 +- 2.23 deg, and the loop converged in
   # round 1 at mu_r 0.4814, depth x 1.1064: c = 7038 +- 659 Pa, phi = 32.55 +- 1.81 deg
   # (measured, docs/physics.md). It starts there: the engine is deterministic, so round 0
-  # renders and repeats that round's 18 cells.
+  # repeats 15 of that round's cells byte for byte (seeds 1-6 at 1 and 10 kPa, 1-3 at 4) and
+  # runs 38 more; through the 53 the soil reads c = 7392 +- 397 Pa, phi = 31.35 +- 0.97 deg,
+  # inside the tolerance (measured).
   calibrate_phi_with: rolling_friction
   rolling_model: epsd
   rolling_friction: 0.4813674387249719

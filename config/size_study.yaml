@@ -106,6 +106,7 @@ calibration:
   # its calibration's
   specimens_per_stress: 6
   yade_specimens_per_stress: [39, 6, 33]
+  liggghts_specimens_per_stress: [20, 3, 30]
 
 size_study:
   particle_factors: [0.5, 1, 2]

@@ -29,24 +29,21 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     text = result.stdout + result.stderr
     assert "results/paper/summary.json" in text
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
-    # YADE's specimens (packing seeds) 39, 6 and 33 at 1, 4 and 10 kPa, six at each in
-    # LIGGGHTS, both in the triaxial cell, in the calibration store that every config on this
+    # the specimens (packing seeds) at 1, 4 and 10 kPa: YADE's 39, 6 and 33, LIGGGHTS's 20, 3
+    # and 30, both in the triaxial cell, in the calibration store that every config on this
     # soil shares
-    per_stress = paper["calibration"]["specimens_per_stress"]
-    yade_counts = paper["calibration"]["yade_specimens_per_stress"]
-    assert (per_stress, yade_counts) == (6, [39, 6, 33])
+    counts = {engine: paper["calibration"][f"{engine}_specimens_per_stress"]
+              for engine in ("yade", "liggghts")}
+    assert counts == {"yade": [39, 6, 33], "liggghts": [20, 3, 30]}
     assert paper["liggghts_soil"]["calibration_test"] == "triaxial"
-    yade, liggghts = (CALIBRATION.format(engine=e) for e in ("yade", "liggghts"))
-    for pressure, count in zip(paper["triaxial"]["confining_pressures_pa"], yade_counts):
-        for seed in range(1, count + 1):
-            assert re.search(f"{yade}/iter0/sigma3_pa~{pressure}/seed~{seed}/curve.csv", text)
-        assert f"{yade}/iter0/sigma3_pa~{pressure}/seed~{count + 1}/" not in text
-        for seed in range(1, per_stress + 1):
-            assert re.search(f"{liggghts}/iter0/sigma3_pa~{pressure}/seed~{seed}/curve.txt", text)
-        assert f"{liggghts}/iter0/sigma3_pa~{pressure}/seed~{per_stress + 1}/" not in text
-    pressures = len(paper["triaxial"]["confining_pressures_pa"])
-    assert re.search(rf"^run_triaxial\s+{sum(yade_counts)}$", text, re.M)
-    assert re.search(rf"^run_liggghts_cell\s+{per_stress * pressures}$", text, re.M)
+    for engine, leaf in (("yade", "curve.csv"), ("liggghts", "curve.txt")):
+        store = CALIBRATION.format(engine=engine)
+        for pressure, count in zip(paper["triaxial"]["confining_pressures_pa"], counts[engine]):
+            for seed in range(1, count + 1):
+                assert re.search(f"{store}/iter0/sigma3_pa~{pressure}/seed~{seed}/{leaf}", text)
+            assert f"{store}/iter0/sigma3_pa~{pressure}/seed~{count + 1}/" not in text
+    assert re.search(rf"^run_triaxial\s+{sum(counts['yade'])}$", text, re.M)
+    assert re.search(rf"^run_liggghts_cell\s+{sum(counts['liggghts'])}$", text, re.M)
     assert "run_liggghts_shear_box" not in text
     # the YADE box's check: three seeds at each normal stress
     boxes = paper["shear_box"]["yade_check_specimens_per_stress"]
