@@ -162,7 +162,8 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # (measured, docs/physics.md). It starts there: the engine is deterministic, so round 0
   # repeats 15 of that round's cells byte for byte (seeds 1-6 at 1 and 10 kPa, 1-3 at 4) and
   # runs 38 more; through the 53 the soil reads c = 7392 +- 397 Pa, phi = 31.35 +- 0.97 deg,
-  # inside the tolerance (measured).
+  # converged (the estimate within the tolerance, the intervals reaching just past it;
+  # measured).
   calibrate_phi_with: rolling_friction
   rolling_model: epsd
   rolling_friction: 0.4813674387249719

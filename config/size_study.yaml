@@ -103,7 +103,8 @@ calibration:
     friction: 0.41975910772322444
     strength_scale: 21.853768191490232
   # as config/paper.yaml, so both engines' keys are its own and the study's 1x specimens are
-  # its calibration's
+  # its calibration's (at 4 kPa, where the LIGGGHTS calibration takes three cells, the study
+  # runs seeds 4-6 itself)
   specimens_per_stress: 6
   yade_specimens_per_stress: [39, 6, 33]
   liggghts_specimens_per_stress: [20, 3, 30]
