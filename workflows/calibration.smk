@@ -2,7 +2,8 @@
 # proposes micro-parameters, runs the engine's virtual test at each stress (parallel jobs),
 # fits the Coulomb line and decides whether to go on. YADE: triaxial tests on the bonded
 # packing; LIGGGHTS: the direct shear box or the triaxial cell on the bin's hysteresis soil. Each stress is tested on
-# calibration.specimens_per_stress packings (seeds), all in one Coulomb fit.
+# packings (seeds), all in one Coulomb fit: calibration.specimens_per_stress, or the engine's
+# own counts (calibration.yade_specimens_per_stress, liggghts_specimens_per_stress).
 # The loop's rounds follow one another, so its jobs go first (priority 1): a round left
 # waiting behind the passes would leave its later rounds for the end of the run, on one core.
 # Its bookkeeping goes before its engine runs (priority 2): a finished round's fit, seconds of
