@@ -256,8 +256,7 @@ class Plan:
         calibrated in the cell, seeds its calibration did not use."""
         first = self.cfg["seed"]
         if self.calibration_tests["liggghts"] == "liggghts_triaxial":
-            counts = calibration_specimens(self.cfg, "liggghts")
-            first += max(counts) if isinstance(counts, list) else counts
+            first = 1 + max(info["seed"] for info in self.specimens["liggghts"].values())
         seeds = range(first, first + self.cfg["liggghts_triaxial"]["specimens_per_stress"])
         return {f"{name}/{run_name(seed=seed)}": {"stress": pressure, "seed": seed}
                 for name, pressure in self.pressures.items() for seed in seeds}
