@@ -35,6 +35,10 @@ class Envelope:
     friction_angle_se: float    # degrees, NaN from two points
     points: int
     r_squared: float
+    # the fitted line it is read from: sigma1 = slope sigma3 + intercept (triaxial) or
+    # tau = slope sigma + intercept (coulomb)
+    slope: float
+    intercept: float
 
     def shear_strength(self, normal_stress):
         return self.cohesion + np.asarray(normal_stress) * math.tan(math.radians(self.friction_angle))
@@ -109,7 +113,7 @@ def _envelope(kind: str, slope: float, intercept: float, cov: np.ndarray, points
     return Envelope(cohesion=cohesion, friction_angle=phi,
                     cohesion_se=float(math.sqrt(grad_c @ cov @ grad_c)),
                     friction_angle_se=float(math.sqrt(grad_phi @ cov @ grad_phi)),
-                    points=points, r_squared=r_squared)
+                    points=points, r_squared=r_squared, slope=slope, intercept=intercept)
 
 
 def fit_envelope(sigma3, sigma1) -> Envelope:
@@ -146,8 +150,7 @@ def paired_change(kind: str, stress, before, after) -> dict:
     _, y1 = _points(stress, after, "stress", "after")
     first, last = FITS[kind](x, y0), FITS[kind](x, y1)
     *_, cov, _ = _line(x, y1 - y0)
-    slope, intercept, *_ = _line(x, y1)
-    change = _envelope(kind, slope, intercept, cov, int(x.size), math.nan)
+    change = _envelope(kind, last.slope, last.intercept, cov, int(x.size), math.nan)
     return {"friction_angle_change_deg": last.friction_angle - first.friction_angle,
             "cohesion_change_pa": last.cohesion - first.cohesion,
             "friction_angle_change_ci95_deg": change.ci95(change.friction_angle_se),

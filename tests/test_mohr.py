@@ -25,6 +25,9 @@ def test_envelope_recovers_exact_parameters(cohesion, phi):
     assert fit.cohesion == pytest.approx(cohesion, abs=1e-6)
     assert fit.friction_angle == pytest.approx(phi, abs=1e-9)
     assert fit.r_squared == pytest.approx(1.0)
+    # the line it was read from: sigma1 = N sigma3 + 2 c sqrt(N)
+    n = math.tan(math.radians(45 + phi / 2)) ** 2
+    assert (fit.slope, fit.intercept) == pytest.approx((n, 2 * cohesion * math.sqrt(n)), abs=1e-6)
 
 
 def test_line_is_tangent_to_every_circle():
