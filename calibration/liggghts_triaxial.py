@@ -30,14 +30,18 @@ TEMPLATE = CALIBRATION_TEMPLATES["liggghts_triaxial"]
 # The cloud fills the periodic cube at this solid fraction: insert/pack places every sphere
 # without overlap well below random loose packing.
 CLOUD_SOLID_FRACTION = 0.25
-# The deck's servo (templates/liggghts/triaxial.in.j2). A segment of 100 steps (9 ms at the
-# paper's step) is longer than a stress wave's crossing of a 600-sphere cell (about 5 ms at
-# 90 m/s). The stress error is turned into a strain by a modulus of the soil's plastic
-# (loading) branch, Ks / d: 4 MPa for the paper's soil. While isotropic, a fifth of that
-# strain per segment; while loading, PI gains of 0.3 and 0.1 held sigma3 within 1-3 % of its
-# target at 1, 4 and 10 kPa on the paper's soil (one-off runs; the proportional servo alone
-# let it rise 25-100 % above).
-SEGMENT_STEPS = 100
+# The deck's servo (templates/liggghts/triaxial.in.j2) acts once a segment. A segment of
+# 9.06 ms (100 steps at the paper's step) is longer than a stress wave's crossing of a
+# 600-sphere cell (about 5 ms at 90 m/s). It is a time, not a count of steps: with 100 steps
+# a segment at half and 1.5 times the step, six 2400-sphere cells at 1 kPa consolidated
+# +0.0046 +- 0.0015 and -0.0029 +- 0.0015 in porosity from those at the step (sd 0.0010
+# across seeds); with the segment held at 9.06 ms, +0.0003 +- 0.0018 and +0.0004 +- 0.0018
+# (measured, docs/physics.md). The stress error is turned into a strain by a modulus of the
+# soil's plastic (loading) branch, Ks / d: 4 MPa for the paper's soil. While isotropic, a
+# fifth of that strain per segment; while loading, PI gains of 0.3 and 0.1 held sigma3
+# within 1-3 % of its target at 1, 4 and 10 kPa on the paper's soil (one-off runs; the
+# proportional servo alone let it rise 25-100 % above).
+SEGMENT_TIME_S = 9.06e-3
 ISOTROPIC_GAIN = 0.2
 PROPORTIONAL_GAIN, INTEGRAL_GAIN = 0.3, 0.1
 # a cell is consolidated when the three stresses lie within this mean relative error
@@ -65,7 +69,8 @@ def liggghts_triaxial_context(seed: int, particles: dict, contact_cfg: dict, mod
                                        particles["size_classes"])
     rate = loading_rate(triaxial["strain_rate_1_s"], triaxial["rate_with_pressure"], sigma3,
                         triaxial["confining_pressures_pa"])
-    segment_time = SEGMENT_STEPS * dt
+    segment_steps = max(1, round(SEGMENT_TIME_S / dt))
+    segment_time = segment_steps * dt
     # each segment shortens the cell by rate x segment_time of its length then
     segments = math.ceil(math.log(1.0 - triaxial["max_axial_strain"])
                          / math.log(1.0 - rate * segment_time))
@@ -81,7 +86,7 @@ def liggghts_triaxial_context(seed: int, particles: dict, contact_cfg: dict, mod
         # pressed as the bed is, unless the test's own stress is higher
         "compact": int(model["compaction_stress_pa"] > sigma3),
         "compaction_stress": model["compaction_stress_pa"],
-        "segment_steps": SEGMENT_STEPS,
+        "segment_steps": segment_steps,
         "segment_time": segment_time,
         "modulus": contact_cfg["shear_stiffness_n_m"] / d_mean,
         "isotropic_gain": ISOTROPIC_GAIN,
@@ -97,7 +102,7 @@ def liggghts_triaxial_context(seed: int, particles: dict, contact_cfg: dict, mod
         "max_strain": triaxial["max_axial_strain"],
         "loading_segments": segments,
         # about 200 records, each at a segment's end, where the stress is evaluated
-        "record_every": SEGMENT_STEPS * max(1, segments // 200),
+        "record_every": segment_steps * max(1, segments // 200),
         "curve_file": "curve.txt",
     }
 

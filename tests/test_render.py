@@ -180,6 +180,22 @@ def test_liggghts_triaxial_cell_loads_to_the_end_strain_at_the_yade_cells_rate(q
     assert context["compact"] == int(quick["liggghts_soil"]["compaction_stress_pa"] > pressure)
 
 
+@pytest.mark.parametrize("safety", [0.05, 0.14])
+def test_liggghts_cell_servo_acts_at_the_same_times_whatever_the_step(quick, safety):
+    # with a segment of a fixed count of steps, half the step consolidated the paper's cells
+    # 0.0046 looser (docs/physics.md): the servo's period is a time
+    base = liggghts_triaxial_context(quick["seed"], quick["particles"], quick["contact"],
+                                     soil(quick), quick["triaxial"], quick["fill"], 1000.0)
+    fill = {key: value for key, value in quick["fill"].items() if key != "timestep_s"}
+    other = liggghts_triaxial_context(quick["seed"], quick["particles"], quick["contact"],
+                                      soil(quick), quick["triaxial"],
+                                      {**fill, "timestep_safety": safety}, 1000.0)
+    assert other["timestep"] != pytest.approx(base["timestep"])
+    assert other["segment_time"] == pytest.approx(base["segment_time"], rel=0.02)
+    assert other["loading_segments"] == pytest.approx(base["loading_segments"], rel=0.02)
+    assert other["segment_steps"] * other["timestep"] == pytest.approx(other["segment_time"])
+
+
 def test_soil_model_carries_the_calibrated_soil_between_soil_spheres_only(quick):
     model = soil(quick)
     deck = pass_deck(quick)
