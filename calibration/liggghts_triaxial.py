@@ -22,6 +22,7 @@ from dempipe.soil_model import (liggghts_material, liggghts_seeds, settle_checks
                                 soil_model_context, timestep)
 from dempipe.specimen_size import loading_rate
 from dempipe.stage import prepare_and_run, render_input
+from dempipe.virtual_tests import CELL_TIMESTEP
 
 CURVE_COLUMNS = ("axial_strain", "sigma1_pa", "sigma2_pa", "sigma3_pa", "deviator_pa",
                  "volumetric_strain", "porosity")
@@ -62,7 +63,8 @@ def _cell_side(radii: list[float], count: int) -> float:
 def liggghts_triaxial_context(seed: int, particles: dict, contact_cfg: dict, model: dict,
                               triaxial: dict, fill: dict, sigma3: float) -> dict:
     """Context of ``liggghts/triaxial.in.j2`` at one confining pressure."""
-    dt = timestep(particles, contact_cfg, fill)
+    dt = (contact.liggghts_timestep(particles, contact_cfg, triaxial[CELL_TIMESTEP])
+          if CELL_TIMESTEP in triaxial else timestep(particles, contact_cfg, fill))
     radii = contact.radius_classes(particles["radius_min_m"], particles["radius_max_m"],
                                    particles["size_classes"])
     d_mean = 2.0 * contact.mean_radius(particles["radius_min_m"], particles["radius_max_m"],

@@ -160,6 +160,19 @@ properties:
         type: integer
         minimum: 20
         maximum: 20000
+      liggghts_timestep_safety:
+        description: >-
+          The LIGGGHTS cell's own time step, as fill.timestep_safety a fraction of the linear
+          contact duration of the smallest spheres (or their Rayleigh time, if shorter); without
+          it the bin's step (fill). The cell's servo acts at the same times whatever the step.
+          At most 0.15: a paper cell at 0.2 (its servo then acting every 18 ms) kept about 4 J
+          of kinetic energy while compacting, where cells at 0.1 settle below 0.02 J, and crept
+          0.05 denser; and LIGGGHTS's check warns past 0.2 of the Rayleigh time, 0.147 of the
+          contact duration on the paper's spheres (measured, docs/physics.md).
+          Part of the LIGGGHTS calibration's key, not of YADE's.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.15
       confining_pressures_pa:
         description: Confining pressures sigma3, one run each, strictly increasing.
         type: array

@@ -21,8 +21,9 @@ from dempipe.naming import run_name
 from dempipe.render import templates_sha256
 from dempipe.sweep import (GRID, bed_config, bed_name, condition_config, reference,
                            study_conditions, tool_name)
-from dempipe.virtual_tests import (CELL_PARTICLES, ENGINE_SPECIMENS, TESTS, YADE_BOX_CHECKS,
-                                   YADE_STOP, calibration_test, section_of, size_study_tests)
+from dempipe.virtual_tests import (CELL_PARTICLES, CELL_TIMESTEP, ENGINE_SPECIMENS, TESTS,
+                                   YADE_BOX_CHECKS, YADE_STOP, calibration_test, section_of,
+                                   size_study_tests)
 
 ENGINES = ("yade", "liggghts")
 # the file a finished specimen of each virtual test leaves
@@ -118,7 +119,7 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
             return values
         left_out = CHECK_ONLY_KEYS + {("liggghts", "calibration"): YADE_LOOP_KEYS,
                                       ("yade", "calibration"): (ENGINE_SPECIMENS["liggghts"],),
-                                      ("yade", "triaxial"): (CELL_PARTICLES,),
+                                      ("yade", "triaxial"): (CELL_PARTICLES, CELL_TIMESTEP),
                                       ("liggghts", "triaxial"): (YADE_STOP,),
                                       ("liggghts", "shear_box"): (YADE_STOP, YADE_BOX_CHECKS)
                                       }.get((engine, section), ())

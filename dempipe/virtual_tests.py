@@ -13,6 +13,9 @@ TESTS = {
 # the triaxial section's own count for the LIGGGHTS cell, when its soil needs a larger cell
 # than YADE's bonded specimen
 CELL_PARTICLES = "liggghts_specimen_particles"
+# the triaxial section's own time step for the LIGGGHTS cell (a fraction of the contact time,
+# as fill.timestep_safety), where it may run at another step than the bin
+CELL_TIMESTEP = "liggghts_timestep_safety"
 # the triaxial and shear_box sections' end of loading past the peak, which YADE's specimen
 # and box alone apply
 YADE_STOP = "yade_stop_after_drop"

@@ -212,6 +212,17 @@ def test_the_liggghts_cell_can_be_larger_than_yades_specimen_and_keys_only_its_c
     assert plan.calibration_key("yade") == same.calibration_key("yade")
 
 
+def test_the_liggghts_cell_can_take_its_own_time_step_and_keys_only_its_calibration(quick_raw):
+    quick_raw["liggghts_soil"]["calibration_test"] = "triaxial"
+    same = plan_of(copy.deepcopy(quick_raw))
+    quick_raw["triaxial"]["liggghts_timestep_safety"] = 0.14
+    plan = plan_of(quick_raw)
+    name = next(iter(plan.specimens["liggghts"]))
+    assert plan.specimen_setup("liggghts", name)["triaxial"]["liggghts_timestep_safety"] == 0.14
+    assert plan.calibration_key("liggghts") != same.calibration_key("liggghts")
+    assert plan.calibration_key("yade") == same.calibration_key("yade")
+
+
 @pytest.mark.parametrize("engine, other", [("yade", "liggghts"), ("liggghts", "yade")])
 def test_each_calibration_can_take_its_own_specimens_at_each_pressure_and_keys_only_them(
         quick_raw, engine, other):

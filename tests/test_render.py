@@ -16,7 +16,8 @@ from calibration.shear_box import liggghts_shear_box_context, shear_box_context
 from calibration.triaxial import triaxial_context
 from dempipe.render import (TEMPLATE_DIR, RenderError, render, render_to, template_sources,
                             templates_sha256)
-from dempipe.soil_model import liggghts_material, liggghts_seeds
+from dempipe.contact import liggghts_timestep
+from dempipe.soil_model import liggghts_material, liggghts_seeds, timestep
 from dempipe.specimen_size import shear_box_geometry
 from soil_bin.contexts import corrected_density, densify_context, fill_context, pass_context
 from tests.conftest import ROOT
@@ -178,6 +179,16 @@ def test_liggghts_triaxial_cell_loads_to_the_end_strain_at_the_yade_cells_rate(q
     assert context["record_every"] % context["segment_steps"] == 0
     # compacted at the bed's stress unless the test's own is higher
     assert context["compact"] == int(quick["liggghts_soil"]["compaction_stress_pa"] > pressure)
+
+
+def test_liggghts_cell_runs_at_its_own_step_where_given(quick):
+    triaxial = {**quick["triaxial"], "liggghts_timestep_safety": 0.14}
+    context = liggghts_triaxial_context(quick["seed"], quick["particles"], quick["contact"],
+                                        soil(quick), triaxial, quick["fill"], 1000.0)
+    assert context["timestep"] == pytest.approx(
+        liggghts_timestep(quick["particles"], quick["contact"], 0.14))
+    assert context["timestep"] != pytest.approx(timestep(quick["particles"], quick["contact"],
+                                                         quick["fill"]))
 
 
 @pytest.mark.parametrize("safety", [0.05, 0.14])
