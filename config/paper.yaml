@@ -59,6 +59,10 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # +- 2.63 deg (six seeds a stress; tolerance 706 Pa and 1 deg; docs/physics.md): 2400 is the
   # smallest representative cell. It costs twice 1200's engine time (2915 s a round, 1466 s).
   liggghts_specimen_particles: 2400
+  # The cell steps as the bin does. At 1.4 times the step (liggghts_timestep_safety: 0.14) the
+  # 53 cells below read c -4.9 +- 7.8 %, phi +0.60 +- 1.42 deg from these in 0.685 of the
+  # engine time, their peaks shown the same only to about 4 % at 1 kPa (measured,
+  # docs/physics.md): not set, so the soil is calibrated at the passes' step.
   confining_pressures_pa: [1000, 4000, 10000]
   # the inertial number at 1 kPa stays under 1e-3 (0.02 1/s gives 2.2e-3); 4 and 10 kPa
   # load at 2 and 3.16 times the rate, the same inertial number, in 0.53 and 0.34 of the

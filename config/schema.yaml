@@ -168,7 +168,9 @@ properties:
           At most 0.15: a paper cell at 0.2 (its servo then acting every 18 ms) kept about 4 J
           of kinetic energy while compacting, where cells at 0.1 settle below 0.02 J, and crept
           0.05 denser; and LIGGGHTS's check warns past 0.2 of the Rayleigh time, 0.147 of the
-          contact duration on the paper's spheres (measured, docs/physics.md).
+          contact duration on the paper's spheres (measured, docs/physics.md). At 0.14 the
+          paper config's 53 cells read c -4.9 +- 7.8 % and phi +0.60 +- 1.42 deg from those
+          at the bin's step, in 0.685 of the engine time (measured; no shipped config sets it).
           Part of the LIGGGHTS calibration's key, not of YADE's.
         type: number
         exclusiveMinimum: 0
