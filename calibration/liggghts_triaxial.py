@@ -109,12 +109,17 @@ def liggghts_triaxial_context(seed: int, particles: dict, contact_cfg: dict, mod
     }
 
 
-def render_liggghts_triaxial(material_path, out, *, seed: int, particles: dict, contact: dict,
-                             liggghts_soil: dict, triaxial: dict, fill: dict,
-                             pressure: float) -> dict:
+def liggghts_triaxial_input(micro: dict, *, seed: int, particles: dict, contact: dict,
+                            liggghts_soil: dict, triaxial: dict, fill: dict,
+                            pressure: float) -> dict:
+    """The context of one confining pressure's deck for a soil's micro-parameters."""
+    model = liggghts_material(contact, liggghts_soil, micro)
+    return liggghts_triaxial_context(seed, particles, contact, model, triaxial, fill, pressure)
+
+
+def render_liggghts_triaxial(material_path, out, *, seed: int, **setup) -> dict:
     """The deck of one confining pressure on a LIGGGHTS calibration's soil."""
-    model = liggghts_material(contact, liggghts_soil, read_micro(material_path))
-    context = liggghts_triaxial_context(seed, particles, contact, model, triaxial, fill, pressure)
+    context = liggghts_triaxial_input(read_micro(material_path), seed=seed, **setup)
     render_input(TEMPLATE, context, out)
     return context
 

@@ -194,14 +194,21 @@ LIGGGHTS_SPECIMEN_TEMPLATES = {"shear_box": CALIBRATION_TEMPLATES["liggghts_shea
                                "column": "liggghts/column.in.j2"}
 
 
-def render_liggghts_shear_box(micro_path, out, *, seed: int, particles: dict, contact: dict,
-                              liggghts_soil: dict, shear_box: dict, fill: dict,
-                              normal_stress: float, test: str = "shear_box") -> dict:
+def liggghts_shear_box_input(micro: dict, *, seed: int, particles: dict, contact: dict,
+                             liggghts_soil: dict, shear_box: dict, fill: dict,
+                             normal_stress: float) -> dict:
+    """The context of one normal stress's LIGGGHTS shear-box deck for a soil's
+    micro-parameters."""
+    model = liggghts_material(contact, liggghts_soil, micro)
+    return liggghts_shear_box_context(seed, particles, contact, model, shear_box, fill,
+                                      normal_stress)
+
+
+def render_liggghts_shear_box(micro_path, out, *, seed: int, test: str = "shear_box",
+                              **setup) -> dict:
     """The LIGGGHTS shear-box deck for one normal stress, and its box meshes beside it
     (``test="column"``: the same specimen, freed of its box as an unconfined column)."""
-    model = liggghts_material(contact, liggghts_soil, read_json(micro_path))
-    context = liggghts_shear_box_context(seed, particles, contact, model, shear_box, fill,
-                                         normal_stress)
+    context = liggghts_shear_box_input(read_json(micro_path), seed=seed, **setup)
     if test == "column":
         # room for a slumping column to spread: a sphere leaving the box is a lost atom
         side = context["side"]

@@ -89,12 +89,17 @@ def tabulate_runs(summary_paths, table_path) -> pd.DataFrame:
     return table
 
 
-def render_triaxial(micro_path, out, *, seed: int, particles: dict, contact: dict, bond: dict,
-                    triaxial: dict, pressure: float) -> None:
+def triaxial_input(micro: dict, *, seed: int, particles: dict, contact: dict, bond: dict,
+                   triaxial: dict, pressure: float) -> dict:
+    """The context of one confining pressure's script for an iteration's micro-parameters."""
+    return triaxial_context(seed, particles, yade_material(particles, contact, bond, micro),
+                            triaxial, pressure)
+
+
+def render_triaxial(micro_path, out, *, seed: int, **setup) -> None:
     """Render the triaxial script of one confining pressure for an iteration's micro-parameters."""
-    material = yade_material(particles, contact, bond, read_json(micro_path))
-    render_input(CALIBRATION_TEMPLATES["yade_triaxial"], triaxial_context(seed, particles, material,
-                                                                 triaxial, pressure), out)
+    render_input(CALIBRATION_TEMPLATES["yade_triaxial"],
+                 triaxial_input(read_json(micro_path), seed=seed, **setup), out)
 
 
 def run_triaxial(files: dict, logs: dict, *, setup: dict, seed: int, time_limit_s: float,

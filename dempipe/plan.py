@@ -1,8 +1,10 @@
 """What a validated config asks the workflow to make: its runs, their names and their files.
 
-``Plan.from_config`` is built once per workflow parse; the rule files read names and paths
-from it and hold no planning of their own. Every value is derived from the config alone, so
-the plan is tested without Snakemake. Runs are named by the parameters that make them
+The workflow builds its plan once per parse (``calibration.first_round.keyed_plan``:
+``Plan.from_config`` with the hash of each calibration's first-round inputs for its key); the
+rule files read names and paths from it and hold no planning of their own. Every value is
+derived from the config (and the keys from what it renders), so the plan is tested without
+Snakemake. Runs are named by the parameters that make them
 (``dempipe.naming.run_name``); the name maps back to the numbers.
 """
 
@@ -46,11 +48,6 @@ YADE_LOOP_KEYS = ("start", "friction_min", "friction_max", "bond_strength_scale_
                   "bond_strength_scale_max", ENGINE_SPECIMENS["yade"])
 # limits that only validate a config: a change to one runs nothing differently
 CHECK_ONLY_KEYS = ("max_inertial_number",)
-# choices left out of the key at their defaults: calibrations made before the choice existed
-# were made that way, and keep their keys
-KEY_NEUTRAL_DEFAULTS = {"converged_when": "estimate", "loading": "axisymmetric",
-                        "calibration_test": "shear_box", "calibrate_phi_with": "friction",
-                        "rolling_friction_min": 0.01, "rolling_friction_max": 1.5}
 CALIBRATIONS = "results/calibrations"
 FIGURE_NAMES = ("fig02_tool_mesh", "tool_in_bin", "fig05_shear_box", "fig06_stress_strain",
                 "fig07_specimen_bonds", "fig08_mohr_circles", "fig09_pass_3d",
@@ -111,9 +108,10 @@ def sized(section: dict, specimen: dict) -> dict:
     return {**section, "specimen_particles": specimen["particles"]}
 
 
-def calibration_key(config: dict, engine: str, target: dict) -> str:
+def calibration_key(config: dict, engine: str, target: dict, first_round: str) -> str:
     """12 hex digits of the SHA-256 of what the engine's calibration depends on: its config
-    sections (its test's among them), its target and its test's templates."""
+    sections (its test's among them), its target, its test's templates and the hash of the
+    inputs its first round renders (``calibration.first_round``)."""
     def kept(section, values):
         if not isinstance(values, dict):
             return values
@@ -123,13 +121,12 @@ def calibration_key(config: dict, engine: str, target: dict) -> str:
                                       ("liggghts", "triaxial"): (YADE_STOP,),
                                       ("liggghts", "shear_box"): (YADE_STOP, YADE_BOX_CHECKS)
                                       }.get((engine, section), ())
-        return {key: value for key, value in values.items()
-                if key not in left_out and KEY_NEUTRAL_DEFAULTS.get(key, ()) != value}
+        return {key: value for key, value in values.items() if key not in left_out}
 
     test = calibration_test(config, engine)
     basis = {section: kept(section, config[section])
              for section in (*CALIBRATION_SECTIONS[engine], TESTS[test][1]) if section in config}
-    text = json.dumps({**basis, "target": target,
+    text = json.dumps({**basis, "target": target, "first_round": first_round,
                        "templates": templates_sha256(CALIBRATION_TEMPLATES[test])},
                       sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
@@ -148,11 +145,15 @@ def _alternatives(names) -> str:
 @dataclass(frozen=True)
 class Plan:
     """The runs of one config, with outputs under ``out``; ``target``: the calibration
-    target resolved (``calibration.targets.resolve_target``)."""
+    target resolved (``calibration.targets.resolve_target``); ``first_round``: each engine's
+    hash of the inputs its calibration's iteration 0 renders, which its calibration's key
+    holds (``calibration.first_round.keyed_plan`` sets it; without it a plan names no
+    calibration files)."""
 
     cfg: dict
     out: str
     target: dict = field(default_factory=dict)
+    first_round: dict = field(default_factory=dict)
 
     @classmethod
     def from_config(cls, cfg: dict, *, out: str, target: dict | None = None) -> Plan:
@@ -284,7 +285,7 @@ class Plan:
                 "soil": config["soil"], "bin_cfg": self.cfg["bin"], "fill": config["fill"]}
 
     def calibration_key(self, engine: str) -> str:
-        return calibration_key(self.cfg, engine, self.target)
+        return calibration_key(self.cfg, engine, self.target, self.first_round[engine])
 
     def calibration_dir(self, engine: str) -> str:
         """Shared by every config with the same calibration key: made once, reused."""

@@ -7,9 +7,10 @@ import math
 import pytest
 import yaml
 
+from calibration.first_round import keyed_plan
 from dempipe import contact
 from dempipe.config import ConfigError, config_name, load_config, load_schema, validate_config
-from dempipe.plan import Plan, particle_counts
+from dempipe.plan import particle_counts
 from dempipe.virtual_tests import TESTS
 from tests.conftest import ROOT
 
@@ -394,7 +395,7 @@ def test_the_config_reference_in_docs_is_current():
 def test_the_studies_of_a_case_run_on_its_calibrations(names):
     # each measures the case's spheres, step or specimens, not another soil: a drifted key
     # would calibrate a second soil for it, and its numbers would not be the case's
-    plans = [Plan.from_config(load_config(ROOT / "config" / f"{name}.yaml"), out="r")
+    plans = [keyed_plan(load_config(ROOT / "config" / f"{name}.yaml"), out="r")
              for name in names]
     for engine in ("yade", "liggghts"):
         assert plans[0].calibration_key(engine) == plans[1].calibration_key(engine)

@@ -7,6 +7,8 @@ import re
 
 import pytest
 
+from calibration import liggghts_triaxial, triaxial
+from calibration.first_round import keyed_plan
 from dempipe.config import validate_config
 from dempipe.plan import CALIBRATION_TEMPLATES, ENGINES, FIGURE, PROVENANCE, Plan, prefixed
 
@@ -17,11 +19,11 @@ def quick_raw(quick) -> dict:
 
 
 def plan_of(raw: dict) -> Plan:
-    return Plan.from_config(validate_config(raw), out="results/x")
+    return keyed_plan(validate_config(raw), out="results/x")
 
 
 def test_the_grid_and_the_validation_pass(quick):
-    plan = Plan.from_config(quick, out="results/quick")
+    plan = keyed_plan(quick, out="results/quick")
     study = quick["study"]
     grid = len(study["rake_deg"]) * len(study["speed_m_s"]) * len(study["depth_m"])
     assert len(plan.conditions) in (grid, grid + 1)
@@ -115,14 +117,14 @@ def test_a_sweep_multiplies_only_what_it_changes(quick_raw):
 def test_a_cad_tool_is_the_only_mesh(quick_raw):
     # the plan does not open the file (validation checks that it exists)
     quick_raw["tool"]["cad"] = {"file": "cad/tool.stl", "scale": 1.0}
-    plan = Plan.from_config(quick_raw, out="results/x")
+    plan = keyed_plan(quick_raw, out="results/x")
     assert plan.meshes == [plan.tool_mesh] and plan.tool_mesh.endswith("meshes/cad/tool.stl")
     assert {plan.pass_mesh(c) for c in plan.conditions} == {plan.tool_mesh}
     assert plan.tool_title == "tool from tool.stl"
 
 
 def test_specimens_are_every_stress_at_every_seed(quick):
-    plan = Plan.from_config(quick, out="results/quick")
+    plan = keyed_plan(quick, out="results/quick")
     per_stress = quick["calibration"]["specimens_per_stress"]
     stresses = {"yade": quick["triaxial"]["confining_pressures_pa"],
                 "liggghts": quick["shear_box"]["normal_stresses_pa"]}
@@ -248,7 +250,7 @@ def test_each_calibration_can_take_its_own_specimens_at_each_pressure_and_keys_o
 
 
 def test_the_size_study_shares_the_calibrations_own_size(quick_raw):
-    assert Plan.from_config(validate_config(copy.deepcopy(quick_raw)), out="r").size_fits == []
+    assert keyed_plan(validate_config(copy.deepcopy(quick_raw)), out="r").size_fits == []
     quick_raw["size_study"] = {"particle_factors": [0.5, 1, 2]}
     quick_raw["shear_box"]["max_inertial_number"] = 0.02  # its half box: 1.1e-2
     plan = plan_of(quick_raw)
@@ -281,7 +283,7 @@ def test_a_size_study_runs_only_the_tests_it_names(quick_raw):
 
 
 def test_summary_inputs_name_every_run_and_figure_once(quick):
-    plan = Plan.from_config(quick, out="results/quick")
+    plan = keyed_plan(quick, out="results/quick")
     fits = {"yade": ["results/quick/calibration/yade/iter0/fit.json",
                      "results/quick/calibration/yade/iter1/fit.json"],
             "liggghts": ["results/quick/calibration/liggghts/iter0/fit.json"]}
@@ -297,7 +299,7 @@ def test_summary_inputs_name_every_run_and_figure_once(quick):
 
 
 def test_wildcard_constraints_match_the_planned_names_only(quick):
-    plan = Plan.from_config(quick, out="results/quick")
+    plan = keyed_plan(quick, out="results/quick")
     constraints = plan.wildcard_constraints()
     for wildcard, names in (("condition", plan.conditions), ("replicate", plan.seeds),
                             ("tool", plan.tools), ("soil", plan.beds)):
@@ -312,7 +314,7 @@ def test_configs_on_one_soil_share_their_calibrations(quick_raw):
     other_study = copy.deepcopy(quick_raw)
     other_study["study"]["speed_m_s"] = [2.0]
     other_study["bin"]["length_m"] = 1.5
-    shared = Plan.from_config(validate_config(other_study), out="results/y")
+    shared = keyed_plan(validate_config(other_study), out="results/y")
     assert all(shared.calibration_dir(e) == base.calibration_dir(e) for e in ("yade", "liggghts"))
     assert shared.material("liggghts") == base.material("liggghts")
     # the LIGGGHTS calibration runs on the fill's time step; YADE's does not
@@ -340,28 +342,19 @@ def test_configs_on_one_soil_share_their_calibrations(quick_raw):
     wider = copy.deepcopy(quick_raw)
     wider["calibration"]["specimens_per_stress"] = 4
     assert plan_of(wider).calibration_key("liggghts") != base.calibration_key("liggghts")
-    # asking the loop for intervals inside the tolerance is another calibration; the
-    # default, judging the estimate, keeps the keys calibrations were made under before
+    # asking the loop for intervals inside the tolerance is another calibration
     strict = copy.deepcopy(quick_raw)
     strict["calibration"]["converged_when"] = "interval"
     assert all(plan_of(strict).calibration_key(e) != base.calibration_key(e) for e in ("yade", "liggghts"))
-    before_the_choice = copy.deepcopy(base.cfg)
-    del before_the_choice["calibration"]["converged_when"]
-    before_the_choice = Plan.from_config(before_the_choice, out="results/x")
-    assert all(before_the_choice.calibration_key(e) == base.calibration_key(e) for e in ("yade", "liggghts"))
-    # plane strain is another YADE calibration; axisymmetric loading, the default, keeps the
-    # keys of calibrations made before the choice existed
+    # plane strain is another YADE calibration
     plane = copy.deepcopy(quick_raw)
     plane["triaxial"]["loading"] = "plane_strain"
     plane = plan_of(plane)
     assert plane.calibration_key("yade") != base.calibration_key("yade")
     assert plane.calibration_key("liggghts") == base.calibration_key("liggghts")
-    before_loading = copy.deepcopy(base.cfg)
-    del before_loading["triaxial"]["loading"]
-    assert Plan.from_config(before_loading, out="r").calibration_key("yade") == base.calibration_key("yade")
     # another target is another calibration
-    target = Plan.from_config(base.cfg, out="results/x", target={"cohesion_pa": 1.0})
-    assert target.calibration_key("yade") != Plan.from_config(base.cfg, out="r").calibration_key("yade")
+    target = keyed_plan(base.cfg, out="results/x", target={"cohesion_pa": 1.0})
+    assert target.calibration_key("yade") != keyed_plan(base.cfg, out="r").calibration_key("yade")
 
 
 def test_a_calibration_is_keyed_by_its_tests_templates(quick_raw, monkeypatch):
@@ -371,6 +364,27 @@ def test_a_calibration_is_keyed_by_its_tests_templates(quick_raw, monkeypatch):
     monkeypatch.setitem(CALIBRATION_TEMPLATES, "liggghts_shear_box", "liggghts/column.in.j2")
     assert base.calibration_key("liggghts") != keys["liggghts"]
     assert base.calibration_key("yade") == keys["yade"]
+
+
+def test_a_calibration_is_keyed_by_what_its_first_round_renders(paper_raw, monkeypatch):
+    # The Python between the config and a deck: a servo period that moved the cells'
+    # consolidation (docs/physics.md) must key a new calibration, not reuse the old one.
+    paper = validate_config(copy.deepcopy(paper_raw))
+    keys = {engine: keyed_plan(paper, out="r").calibration_key(engine) for engine in ENGINES}
+    segment = liggghts_triaxial.SEGMENT_TIME_S
+    monkeypatch.setattr(liggghts_triaxial, "SEGMENT_TIME_S", 0.5 * segment)
+    halved = keyed_plan(paper, out="r")
+    assert halved.calibration_key("liggghts") != keys["liggghts"]
+    assert halved.calibration_key("yade") == keys["yade"]
+    # a constant the decks do not see (a segment still of 100 steps) keys the same runs
+    monkeypatch.setattr(liggghts_triaxial, "SEGMENT_TIME_S", 1.001 * segment)
+    assert keyed_plan(paper, out="r").calibration_key("liggghts") == keys["liggghts"]
+    # and YADE's scripts: their loading rate
+    rate = triaxial.loading_rate
+    monkeypatch.setattr(triaxial, "loading_rate", lambda *args: 2.0 * rate(*args))
+    faster = keyed_plan(paper, out="r")
+    assert faster.calibration_key("yade") != keys["yade"]
+    assert faster.calibration_key("liggghts") == keys["liggghts"]
 
 
 def test_the_yade_box_check_runs_its_own_seeds_at_each_stress_and_keys_no_calibration(quick_raw):

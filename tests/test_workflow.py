@@ -11,6 +11,10 @@ import pytest
 import yaml
 
 from analysis.study import NO_MEASUREMENT
+from calibration.first_round import keyed_plan
+from calibration.targets import resolve_target
+from dempipe.config import load_config, validate_config
+from dempipe.render import sha256_text
 from tests.conftest import ROOT, snakemake
 
 # a calibration's folder in the dry run's listing
@@ -164,6 +168,16 @@ def test_quick_dag_end_to_end(quick_run):
     assert cal["yade_friction_angle_deg"] == pytest.approx(32, abs=1.0)
     assert 0 < cal["shear_box_friction_angle_deg"] < 90
     yade_dir, liggghts_dir = (calibration_folder(out, e) for e in ("yade", "liggghts"))
+    # each calibration is named by the inputs its first round ran, as they were rendered
+    cfg = load_config(config)
+    plan = keyed_plan(cfg, out="results/quick", target=resolve_target(cfg["calibration"]["target"]))
+    for engine, folder in (("yade", yade_dir), ("liggghts", liggghts_dir)):
+        assert folder.name == plan.calibration_key(engine)
+        ran = {}
+        for name in plan.specimens[engine]:
+            (context,) = (folder / "iter0" / name).glob("*.context.json")
+            ran[name] = json.loads(context.read_text())
+        assert sha256_text(json.dumps(ran, sort_keys=True)) == plan.first_round[engine]
     history = pd.read_csv(yade_dir / "history.csv")
     assert len(history) == cal["iterations"] and history.converged.iloc[-1]
     assert re.search(r"\|\s*iteration\s*\|\s*friction\s*\|", (yade_dir / "history.md").read_text())
@@ -290,10 +304,6 @@ QUICK_CELL_SOIL = {"calibration_test": "triaxial", "friction": 0.45,
 
 @pytest.mark.engine
 def test_the_liggghts_loop_calibrates_the_bins_soil_in_the_triaxial_cell(tmp_path):
-    from calibration.targets import resolve_target
-    from dempipe.config import validate_config
-    from dempipe.plan import Plan
-
     raw = yaml.safe_load((ROOT / "config" / "quick.yaml").read_text())
     raw["liggghts_soil"].update(QUICK_CELL_SOIL)
     # and the cell's size study: its own cells and cells of twice the spheres
@@ -301,8 +311,8 @@ def test_the_liggghts_loop_calibrates_the_bins_soil_in_the_triaxial_cell(tmp_pat
     config = tmp_path / "quick_cell.yaml"
     config.write_text(yaml.safe_dump(raw, sort_keys=False))
     cfg = validate_config(raw)
-    plan = Plan.from_config(cfg, out="results/quick_cell",
-                            target=resolve_target(cfg["calibration"]["target"]))
+    plan = keyed_plan(cfg, out="results/quick_cell",
+                      target=resolve_target(cfg["calibration"]["target"]))
     result = snakemake("--cores", "2", "--configfile", str(config), "--directory", str(tmp_path),
                        plan.material("liggghts"), plan.size_study_outputs["size_study_table"])
     assert result.returncode == 0, result.stderr[-3000:]

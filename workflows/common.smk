@@ -3,12 +3,13 @@
 import json
 from pathlib import Path
 
+from calibration.first_round import keyed_plan
 from calibration.iteration import chosen_iteration_dir
 from calibration.loop import Settings, loop_ends
 from calibration.targets import resolve_target
 from dempipe.config import config_name, read_yaml, validate_config
 from dempipe.joblog import logged
-from dempipe.plan import CALIBRATIONS, ENGINES, Plan
+from dempipe.plan import CALIBRATIONS, ENGINES
 
 # Each config file stands alone: without --configfile the paper's case is read, and a given
 # file is not merged onto it, so a key missing from a user's file is an error, not a default.
@@ -20,7 +21,7 @@ else:
 CFG = validate_config(dict(config), source=str(CONFIG_FILE))
 OUT = f"results/{config_name(CONFIG_FILE)}"
 TARGET = resolve_target(CFG["calibration"]["target"])
-PLAN = Plan.from_config(CFG, out=OUT, target=TARGET)
+PLAN = keyed_plan(CFG, out=OUT, target=TARGET)
 # a calibration's files live where every config that shares it finds them
 CALIBRATION = f"{CALIBRATIONS}/{{engine}}/{{calibration_key}}"
 TIME_LIMIT_S = CFG["engines"]["time_limit_s"]
