@@ -20,7 +20,7 @@ from analysis.effects import anova_words, significance_words
 from analysis.rupture import DISTURBED_SPEED_FRACTION
 from analysis.study import analytic_gaps
 from analysis.summary import AGREEMENT_DEG, AGREEMENT_FRACTION
-from calibration.iteration import interval_words
+from calibration.iteration import interval_words, straightness_words
 from calibration.shear_box import STRENGTH_WINDOW
 from calibration.targets import moisture_table, soil_types
 from dempipe.atomic import read_json, write_text
@@ -147,7 +147,8 @@ def _estimate(calibration: dict, engine: str, converged_key: str) -> dict:
         "friction_angle_deg": calibration[f"{engine}_friction_angle_deg"],
         "friction_angle_ci95_deg": calibration[f"{engine}_friction_angle_ci95_deg"],
         "note": ("converged" if calibration[converged_key] else "NOT converged: closest iteration")
-                + f"; fit through {specimens} specimens' {reading}; {interval}",
+                + f"; fit through {specimens} specimens' {reading}; {interval}; the line: "
+                + straightness_words(calibration[f"{engine}_lack_of_fit"]),
     }
 
 

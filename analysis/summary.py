@@ -102,6 +102,8 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "yade_interval_within_tolerance": material["interval_within_tolerance"],
             # specimens whose fit would narrow both intervals to the tolerance, at this scatter
             "yade_specimens_for_tolerance": material["specimens_for_tolerance"],
+            # whether the Coulomb line fits the peaks' means at each stress (lack-of-fit F test)
+            "yade_lack_of_fit": material["lack_of_fit"],
             "specimens_per_fit": {"yade": material["specimens"], "liggghts": liggghts["specimens"]},
             "yade_triaxial_boundary": triaxial_boundary,
             # each virtual test's inertial number at its lowest stress, its rate and its limit
@@ -115,6 +117,7 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             "liggghts_friction_angle_ci95_deg": liggghts["friction_angle_ci95_deg"],
             "liggghts_interval_within_tolerance": liggghts["interval_within_tolerance"],
             "liggghts_specimens_for_tolerance": liggghts["specimens_for_tolerance"],
+            "liggghts_lack_of_fit": liggghts["lack_of_fit"],
             # the LIGGGHTS calibration's test: shear_box or triaxial (liggghts_soil.calibration_test)
             "liggghts_test": liggghts["test"],
             "liggghts_iterations": liggghts["iterations"],

@@ -18,7 +18,7 @@ from calibration.loop import (Settings, best, converged, interval_within_toleran
                               specimens_for_tolerance)
 from calibration.materials import micro_of, yade_material
 from calibration.peaks import (CHANGE_COLUMNS, EXTRA_PEAK_COLUMNS, PEAK_COLUMNS, change_between,
-                              fit_peaks)
+                              fit_peaks, straightness)
 from dempipe.atomic import read_json, write_csv, write_json, write_text
 from dempipe.naming import readable_number
 from dempipe.soil_model import liggghts_material
@@ -29,12 +29,14 @@ def fit_iteration(strength_path, micro_path, fit_path, *, engine: str, test: str
     """Fit the Coulomb line to one iteration's peaks and judge it against the target;
     ``test``: triaxial or shear_box."""
     strength = pd.read_csv(strength_path)
+    envelope = fit_peaks(strength, test)
     fit = {
         "engine": engine,
         "test": test,
         "iteration": iteration,
         **read_json(micro_path),
-        **fit_peaks(strength, test).as_dict(),
+        **envelope.as_dict(),
+        "lack_of_fit": straightness(strength, test, envelope),
         "peaks": strength[[*PEAK_COLUMNS[test], *EXTRA_PEAK_COLUMNS[test]]].to_dict(orient="records"),
         "target_cohesion_pa": target["cohesion_pa"],
         "target_friction_angle_deg": target["friction_angle_deg"],
@@ -127,6 +129,31 @@ def interval_words(inside: bool, needed: int | None, specimens: int) -> str:
             "beyond it")
 
 
+# below this p the lack-of-fit test says the peaks' means bend off the Coulomb line
+LACK_OF_FIT_P = 0.05
+
+
+def straightness_words(entry: dict | None) -> str:
+    """Whether the Coulomb line fits the peaks' means at each stress (``mohr.lack_of_fit``),
+    with the stress whose mean lies furthest off it for its interval."""
+    if entry is None:
+        return "its straightness is not tested (that takes three stresses, with repeats)"
+    # through three stresses every offset is as far off as the others for its interval (the
+    # test has one degree of freedom), so ties go to the largest in pascals
+    worst = max(entry["offsets"], key=lambda o: (
+        round(abs(o["offset_pa"]) / max(o["offset_ci95_pa"], 1e-9), 2), abs(o["offset_pa"])))
+    where = (f"the {readable_number(worst['stress_pa'])} Pa peaks' mean "
+             f"{abs(worst['offset_pa']):.0f} +- {worst['offset_ci95_pa']:.0f} Pa "
+             f"{'above' if worst['offset_pa'] > 0 else 'below'} it")
+    test = (f"lack of fit F({entry['lack_dof']}, {entry['pure_dof']}) = {entry['f']:.3g}, "
+            f"p = {entry['p_value']:.2g}")
+    if entry["p_value"] < LACK_OF_FIT_P:
+        return (f"the peaks bend off it ({test}; {where}): c and phi are the line's through "
+                "the stresses tested, not the strength at each")
+    # not a proof of straightness: with few specimens at a stress a bend goes unresolved
+    return f"no bend off it is resolved ({test}; {where})"
+
+
 def _cell(value):
     """A history table's cell for a reader: numbers to four figures, blank where a round has
     no value (round 0 has no change from a round before)."""
@@ -161,7 +188,8 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
                            f"phi = {chosen['friction_angle_deg']:.4g} +- "
                            f"{chosen['friction_angle_ci95_deg']:.2g} deg (95 % intervals of the "
                            f"fit through {chosen['points']} specimens' peaks); the intervals "
-                           + interval_words(inside, needed, chosen["points"]) + ".\n")
+                           + interval_words(inside, needed, chosen["points"])
+                           + ". The line: " + straightness_words(chosen["lack_of_fit"]) + ".\n")
     micro = micro_of(chosen)
     material = {
         "engine": engine,
@@ -182,6 +210,8 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
         "interval_within_tolerance": inside,
         # specimens whose fit would have half-widths at the tolerance (loop.specimens_for_tolerance)
         "specimens_for_tolerance": needed,
+        # whether the Coulomb line fits the peaks' means at each stress (mohr.lack_of_fit)
+        "lack_of_fit": chosen["lack_of_fit"],
         "micro": micro,
         **model_parameters(engine, micro, sections),
     }

@@ -139,6 +139,41 @@ def fit_coulomb(normal_stress, shear_stress) -> Envelope:
 FITS = {"triaxial": fit_envelope, "coulomb": fit_coulomb}
 
 
+def lack_of_fit(levels, stress, peak, envelope: Envelope) -> dict | None:
+    """Whether the straight line of ``envelope`` fits peaks taken at three or more stresses
+    (``levels``: the stress each specimen was tested at; ``stress``: the one it is plotted
+    at), each with repeats: the lack-of-fit F test, the scatter of each stress's peaks about
+    their own mean (pure error) against that of the stresses' means about the line (e.g.
+    Draper and Smith, Applied Regression Analysis, 3rd ed., sec. 2.1), and each stress's mean
+    offset from the line with its 95 % half-width. None when two stresses (any two points lie
+    on a line) or repeats without scatter (no pure error) leave nothing to test."""
+    from scipy import stats  # deferred, as dempipe.stats does
+
+    x, y = _points(stress, peak, "stress", "peak")
+    stresses, groups = np.unique(np.asarray(levels, dtype=float), return_inverse=True)
+    count, k = np.bincount(groups), stresses.size
+    pure_dof = x.size - k
+    if k < 3 or pure_dof < 1:
+        return None
+    residual = y - (envelope.slope * x + envelope.intercept)
+    mean_residual = np.bincount(groups, residual) / count
+    pure = float(np.sum((residual - mean_residual[groups]) ** 2)) / pure_dof
+    if pure == 0.0:  # repeats without scatter: nothing to weigh a bend against
+        return None
+    lack = float(np.sum(count * mean_residual**2)) / (k - 2)
+    f = lack / pure
+    # a stress's mean offset less the line's own error there: var = s^2 (1/n_j - 1/n - (x_j -
+    # x_mean)^2 / Sxx), the line's point and the stress's mean being correlated
+    level_x = np.bincount(groups, x) / count
+    leverage = 1.0 / x.size + (level_x - x.mean()) ** 2 / np.sum((x - x.mean()) ** 2)
+    half_width = t_975(pure_dof) * np.sqrt(pure * np.clip(1.0 / count - leverage, 0.0, None))
+    return {"f": f, "lack_dof": int(k - 2), "pure_dof": int(pure_dof),
+            "p_value": float(stats.f.sf(f, k - 2, pure_dof)),
+            "offsets": [{"stress_pa": float(s), "specimens": int(n), "offset_pa": float(o),
+                         "offset_ci95_pa": float(h)}
+                        for s, n, o, h in zip(stresses, count, mean_residual, half_width)]}
+
+
 def paired_change(kind: str, stress, before, after) -> dict:
     """How the fitted (phi, c) change from peaks ``before`` to peaks ``after`` of the same
     specimens at ``stress`` (``kind``: triaxial or coulomb), with the change's 95 % half-widths.

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from calibration.mohr import FITS, Envelope, paired_change
+from calibration.mohr import FITS, Envelope, lack_of_fit, paired_change
 
 # each kind of virtual test's columns of a peak: (the stress applied, the peak)
 PEAK_COLUMNS = {
@@ -38,6 +38,13 @@ def fit_peaks(table: pd.DataFrame, test: str) -> Envelope:
     """Cohesion and friction angle from a table of peaks of ``test`` (triaxial or shear_box)."""
     stress, peak, kind = FIT_COLUMNS[test]
     return FITS[kind](table[stress], table[peak])
+
+
+def straightness(table: pd.DataFrame, test: str, envelope: Envelope) -> dict | None:
+    """The lack-of-fit test of ``envelope``, fitted through ``table``'s peaks, grouped by the
+    stress each specimen was tested at (calibration.mohr.lack_of_fit)."""
+    stress, peak, _ = FIT_COLUMNS[test]
+    return lack_of_fit(table[PEAK_COLUMNS[test][0]], table[stress], table[peak], envelope)
 
 
 def change_between(before: dict, after: dict) -> dict | None:

@@ -194,7 +194,12 @@ def test_history_and_material_files_from_synthetic_fits(tmp_path):
             "friction_angle_deg": phi, "cohesion_ci95_pa": 900.0, "friction_angle_ci95_deg": 0.5,
             "points": 9, "converged": converged({"cohesion_pa": c, "friction_angle_deg": phi},
                                                 target, settings),
-            "peaks": [{"confining_pressure_pa": 1e4, "peak_sigma1_pa": 5e4}]}))
+            "peaks": [{"confining_pressure_pa": 1e4, "peak_sigma1_pa": 5e4}],
+            "lack_of_fit": None if n < 2 else {  # synthetic: the middle stress's mean off the line
+                "f": 6.1, "lack_dof": 1, "pure_dof": 6, "p_value": 0.048, "offsets": [
+                    {"stress_pa": 1000.0, "specimens": 3, "offset_pa": -87.0, "offset_ci95_pa": 310.0},
+                    {"stress_pa": 4000.0, "specimens": 3, "offset_pa": 1750.0, "offset_ci95_pa": 1702.0},
+                    {"stress_pa": 10000.0, "specimens": 3, "offset_pa": -60.0, "offset_ci95_pa": 104.0}]}}))
         fits.append(path)
     sections = {key: config[key] for key in ("particles", "contact", "bond")}
     material = write_history(fits, tmp_path / "h.csv", tmp_path / "h.md", tmp_path / "m.json",
@@ -213,6 +218,9 @@ def test_history_and_material_files_from_synthetic_fits(tmp_path):
     assert "nan" not in text
     assert "Chosen: iteration 2 (converged)" in text and "do NOT lie" in text
     assert "about 15 specimens would narrow them" in text
+    # the chosen round's line, and the stress whose mean lies furthest off it for its interval
+    assert material["lack_of_fit"]["p_value"] == 0.048
+    assert "the peaks bend off it (lack of fit F(1, 6) = 6.1, p = 0.048; the 4000 Pa peaks' mean 1750 +- 1702 Pa above it)" in text
     assert material["cohesion_tolerance_pa"] == pytest.approx(706.5)
     assert "converged: c within +- 706.5 Pa (10 % of c) and phi within +- 1 deg" in text
 

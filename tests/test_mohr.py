@@ -10,7 +10,8 @@ import math
 import numpy as np
 import pytest
 
-from calibration.mohr import FitError, fit_coulomb, fit_envelope, mohr_circle, paired_change
+from calibration.mohr import (FitError, fit_coulomb, fit_envelope, lack_of_fit, mohr_circle,
+                             paired_change)
 
 
 def failure_sigma1(sigma3, cohesion, phi_deg):
@@ -134,3 +135,61 @@ def test_a_shear_box_change_reads_its_coulomb_line():
     assert change["friction_angle_change_deg"] == pytest.approx(1.0)
     assert change["cohesion_change_pa"] == pytest.approx(400.0)
     assert change["friction_angle_change_ci95_deg"] == pytest.approx(0.0, abs=1e-6)
+
+
+def cell_means_f(levels, y):
+    """The lack-of-fit F by its definition: the straight line against one mean per stress,
+    two nested least-squares models (independent of calibration.mohr's arithmetic)."""
+    x = np.asarray(levels, float)
+    line = np.column_stack([x, np.ones_like(x)])
+    cells = (x[:, None] == np.unique(x)[None, :]).astype(float)
+    rss = [float(np.sum((y - m @ np.linalg.lstsq(m, y, rcond=None)[0]) ** 2)) for m in (line, cells)]
+    k = cells.shape[1]
+    return (rss[0] - rss[1]) / (k - 2) / (rss[1] / (x.size - k))
+
+
+def test_lack_of_fit_finds_a_bent_envelope_and_passes_a_straight_one():
+    # synthetic peaks: six specimens at 1, 4 and 10 kPa scattered by 1.5 kPa about a line,
+    # then the same with the 4 kPa peaks raised 3 kPa (an envelope bent at the middle stress)
+    rng = np.random.default_rng(7)
+    sigma3 = np.repeat([1e3, 4e3, 10e3], 6)
+    straight = failure_sigma1(sigma3, 7065.0, 32.0) + rng.normal(0.0, 1500.0, sigma3.size)
+    bent = straight + np.where(sigma3 == 4e3, 3000.0, 0.0)
+    results = {}
+    for name, sigma1 in (("straight", straight), ("bent", bent)):
+        result = lack_of_fit(sigma3, sigma3, sigma1, fit_envelope(sigma3, sigma1))
+        assert result["f"] == pytest.approx(cell_means_f(sigma3, sigma1), rel=1e-9)
+        assert (result["lack_dof"], result["pure_dof"]) == (1, 15)
+        results[name] = result
+    assert results["bent"]["p_value"] < 1e-3 < results["straight"]["p_value"]
+    middle = results["bent"]["offsets"][1]
+    assert middle["stress_pa"] == 4e3 and middle["specimens"] == 6
+    assert middle["offset_pa"] - middle["offset_ci95_pa"] > 0   # above the line, resolved
+
+
+def test_on_a_straight_envelope_the_test_errs_as_often_as_it_says():
+    # synthetic: 4000 draws of a straight envelope's scatter at the paper's 20 / 3 / 30
+    # specimens; p < 0.05 about 5 % of the time, and each stress's offset from the fitted
+    # line inside its own 95 % half-width about 95 % of the time
+    rng = np.random.default_rng(3)
+    sigma3 = np.repeat([1e3, 4e3, 10e3], [20, 3, 30])
+    truth = failure_sigma1(sigma3, 7065.0, 32.0)
+    rejected, inside = 0, np.zeros(3)
+    for _ in range(4000):
+        sigma1 = truth + rng.normal(0.0, 2000.0, sigma3.size)
+        result = lack_of_fit(sigma3, sigma3, sigma1, fit_envelope(sigma3, sigma1))
+        rejected += result["p_value"] < 0.05
+        inside += [abs(o["offset_pa"]) <= o["offset_ci95_pa"] for o in result["offsets"]]
+    assert rejected / 4000 == pytest.approx(0.05, abs=0.012)
+    assert inside / 4000 == pytest.approx([0.95] * 3, abs=0.012)
+
+
+def test_lack_of_fit_needs_three_stresses_and_repeats():
+    sigma3 = np.repeat([1e3, 10e3], 3)
+    sigma1 = failure_sigma1(sigma3, 7065.0, 32.0) + [0, 50, -50, 0, 80, -80]
+    assert lack_of_fit(sigma3, sigma3, sigma1, fit_envelope(sigma3, sigma1)) is None
+    once = np.array([1e3, 4e3, 10e3])
+    one_each = failure_sigma1(once, 7065.0, 32.0) + [10, -20, 10]
+    assert lack_of_fit(once, once, one_each, fit_envelope(once, one_each)) is None
+    twice, same_twice = np.repeat(once, 2), np.repeat(one_each, 2)
+    assert lack_of_fit(twice, twice, same_twice, fit_envelope(twice, same_twice)) is None

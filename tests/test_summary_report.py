@@ -34,7 +34,13 @@ def material(engine: str, c: float, phi: float, converged: bool) -> dict:
             "friction_angle_tolerance_deg": 1.0,
             "converged_means": "c within +- 706.5 Pa (10 % of c) and phi within +- 1 deg",
             "iterations": 3, "converged": converged, "micro": {"friction": 0.3, "strength_scale": 1.2},
-            "target": TARGET, "test": "triaxial" if engine == "yade" else "shear_box", engine: model}
+            "target": TARGET, "test": "triaxial" if engine == "yade" else "shear_box", engine: model,
+            # YADE's at two stresses (nothing to test), LIGGGHTS's at three
+            "lack_of_fit": None if engine == "yade" else {
+                "f": 0.8, "lack_dof": 1, "pure_dof": 6, "p_value": 0.41, "offsets": [
+                    {"stress_pa": 1000.0, "specimens": 3, "offset_pa": 35.0, "offset_ci95_pa": 120.0},
+                    {"stress_pa": 4000.0, "specimens": 3, "offset_pa": -210.0, "offset_ci95_pa": 480.0},
+                    {"stress_pa": 10000.0, "specimens": 3, "offset_pa": 20.0, "offset_ci95_pa": 90.0}]}}
 
 
 def provenance(engine: str, wall: float) -> dict:
@@ -117,6 +123,8 @@ def test_the_summary_gathers_and_derives(run):
                             quasi_static=QUASI_STATIC, summary_dir=str(out))
     calibration = summary["calibration"]
     assert calibration["calibration_keys"] == {"yade": "0123456789ab", "liggghts": "abcdef012345"}
+    assert calibration["yade_lack_of_fit"] is None
+    assert calibration["liggghts_lack_of_fit"]["p_value"] == 0.41
     agreement = {row["test"]: row for row in calibration["test_agreement"]}
     assert agreement["yade_shear_box"]["friction_angle_difference_deg"] == pytest.approx(12.2)
     # the difference's interval: both fits' half-widths in quadrature (89.6 and 1.5 deg)
@@ -194,6 +202,10 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "9 specimens" in row and "porosity 0.359-0.372" in row
     assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
     assert "about 14 specimens would narrow them to it" in page
+    # whether each engine's Coulomb line fits its peaks' means, or why that is not tested
+    assert "its straightness is not tested (that takes three stresses" in page
+    assert ("no bend off it is resolved (lack of fit F(1, 6) = 0.8, p = 0.41; the 4000 Pa peaks' "
+            "mean 210 +- 480 Pa below it)") in page
     assert "Table 2: calibration history, liggghts" in page
     # how the YADE specimens were held is part of how their c and phi were measured
     assert "YADE triaxial (bonded, periodic cell)" in page

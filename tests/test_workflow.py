@@ -197,6 +197,12 @@ def test_quick_dag_end_to_end(quick_run):
         # wider intervals than the tolerance ask for more specimens than the fit has
         if not cal[f"{engine}_interval_within_tolerance"]:
             assert cal[f"{engine}_specimens_for_tolerance"] > cal["specimens_per_fit"][engine]
+    # the YADE line through two stresses cannot be tested for straightness; the LIGGGHTS
+    # boxes' line through three, with three boxes each, is
+    assert cal["yade_lack_of_fit"] is None
+    offsets = cal["liggghts_lack_of_fit"]["offsets"]
+    assert [o["stress_pa"] for o in offsets] == [1000, 4000, 10000]
+    assert all(o["specimens"] == 3 and o["offset_ci95_pa"] > 0 for o in offsets)
     # the passes run the calibrated soil: its plasticity depth is in every pass deck
     depth = liggghts["liggghts"]["plasticity_depth"]
     for deck in (out / "passes").rglob("pass.in"):
