@@ -136,7 +136,8 @@ calibration:
   specimens_per_stress: 6
   # YADE's calibration: 39, 6 and 33 specimens at 1, 4 and 10 kPa. The Coulomb line's slope,
   # so phi, is fixed by the ends of the stress range; six at 4 kPa test that the envelope is
-  # straight. Sixteen at each (48) read phi +- 1.07 deg; from their scatter (sigma1's standard
+  # straight (too few to resolve its bend: eighteen put their mean 1312 +- 812 Pa under the
+  # line, lack of fit p = 0.002; measured, docs/physics.md). Sixteen at each (48) read phi +- 1.07 deg; from their scatter (sigma1's standard
   # deviation 1391, 1652, 2099 Pa) and engine time (13.9, 11.2, 30.5 s a specimen) this design
   # was put at +- 0.70-0.73 deg for 1615 s (20 at each: +- 0.94 for 1112 s); the 78 read phi
   # +- 0.73 deg in 1508 s of engine time (measured, docs/physics.md)
