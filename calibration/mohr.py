@@ -8,9 +8,10 @@ Standard errors come from the regression's covariance (first-order propagation),
 intervals are t(0.975, n - 2) of them; two points determine the line exactly and leave no
 error estimate (NaN). With several specimens (packing seeds) per stress, the points are every
 specimen's peak: the pooled fit's interval carries the specimen-to-specimen scatter. Two
-fits through the same specimens (each packing run twice, with other micro-parameters)
-differ, to first order, by the line through the specimens' changes of peak
-(``paired_change``), whose interval carries only the scatter of those changes.
+fits through the same specimens (each packing run twice, with other micro-parameters) have
+correlated errors, so their difference (``paired_change``) is judged on both fits jointly:
+the scatter the packings share cancels, and what remains is mostly that of the specimens'
+changes of peak.
 """
 
 from __future__ import annotations
@@ -177,20 +178,37 @@ def lack_of_fit(levels, stress, peak, envelope: Envelope) -> dict | None:
 def paired_change(kind: str, stress, before, after) -> dict:
     """How the fitted (phi, c) change from peaks ``before`` to peaks ``after`` of the same
     specimens at ``stress`` (``kind``: triaxial or coulomb), with the change's 95 % half-widths.
-    Each specimen's change of peak scatters far less than its peak does when both runs share
-    its packing, so the change is judged on the line through those changes (its covariance
-    read through the gradient at the ``after`` line, first order), not on the two fits'
-    intervals. NaN half-widths from fewer than three specimens."""
+    A specimen's two peaks share its packing, so the two lines' errors are correlated: the
+    change's variance is read through both lines' gradients (the delta method on their joint
+    covariance, whose cross term comes from the two fits' residuals at each specimen), and the
+    scatter the packings share largely cancels. A change large enough to move the reading's
+    gradient keeps the part it does not cancel. NaN half-widths from fewer than three
+    specimens."""
     x, y0 = _points(stress, before, "stress", "before")
     _, y1 = _points(stress, after, "stress", "after")
     first, last = FITS[kind](x, y0), FITS[kind](x, y1)
-    *_, cov, _ = _line(x, y1 - y0)
-    change = _envelope(kind, last.slope, last.intercept, cov, int(x.size), math.nan)
-    return {"friction_angle_change_deg": last.friction_angle - first.friction_angle,
-            "cohesion_change_pa": last.cohesion - first.cohesion,
-            "friction_angle_change_ci95_deg": change.ci95(change.friction_angle_se),
-            "cohesion_change_ci95_pa": change.ci95(change.cohesion_se),
-            "points": change.points}
+    change = {"friction_angle_change_deg": last.friction_angle - first.friction_angle,
+              "cohesion_change_pa": last.cohesion - first.cohesion, "points": int(x.size)}
+    if x.size < 3:
+        return {**change, "friction_angle_change_ci95_deg": math.nan,
+                "cohesion_change_ci95_pa": math.nan}
+    design = np.column_stack([x, np.ones_like(x)])
+    unscaled = np.linalg.inv(design.T @ design)
+    residuals = np.column_stack([y - (fit.slope * x + fit.intercept)
+                                 for y, fit in ((y0, first), (y1, last))])
+    # the two fits' residual covariance: (before, after) x (before, after)
+    shared = residuals.T @ residuals / (x.size - 2)
+    *_, grad_phi0, grad_c0 = READINGS[kind](first.slope, first.intercept)
+    *_, grad_phi1, grad_c1 = READINGS[kind](last.slope, last.intercept)
+    t = t_975(x.size - 2)
+
+    def half_width(grad0, grad1) -> float:
+        variance = (shared[0, 0] * grad0 @ unscaled @ grad0 + shared[1, 1] * grad1 @ unscaled @ grad1
+                    - 2.0 * shared[0, 1] * grad0 @ unscaled @ grad1)
+        return t * math.sqrt(max(variance, 0.0))
+
+    return {**change, "friction_angle_change_ci95_deg": half_width(grad_phi0, grad_phi1),
+            "cohesion_change_ci95_pa": half_width(grad_c0, grad_c1)}
 
 
 def mohr_circle(sigma3: float, sigma1: float, points: int = 181) -> tuple[np.ndarray, np.ndarray]:

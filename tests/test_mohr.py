@@ -127,6 +127,26 @@ def test_a_change_on_shared_packings_is_judged_on_the_changes_of_their_peaks():
     assert 4.0 < np.median(ratios) < 6.5, np.median(ratios)
 
 
+def test_a_large_change_on_shared_packings_keeps_its_coverage():
+    """Synthetic boxes, three a stress: each packing's peak carries its own offset (sd 700
+    Pa) in both rounds and each run a noise of its own (sd 150 Pa); the round moves phi by
+    8 deg, far enough that the reading's gradient differs between the two lines. Read through
+    the after line's gradient alone, the interval covered 89 % of such changes."""
+    rng = np.random.default_rng(5)
+    sigma = np.repeat([1e3, 4e3, 10e3], 3)
+    covered = np.zeros(2)
+    for _ in range(2000):
+        packing = rng.normal(0.0, 700.0, sigma.size)
+        before, after = (c + sigma * math.tan(math.radians(phi)) + packing
+                         + rng.normal(0.0, 150.0, sigma.size)
+                         for c, phi in ((7065.0, 32.0), (8065.0, 40.0)))
+        change = paired_change("coulomb", sigma, before, after)
+        covered += [abs(change["friction_angle_change_deg"] - 8.0)
+                    <= change["friction_angle_change_ci95_deg"],
+                    abs(change["cohesion_change_pa"] - 1000.0) <= change["cohesion_change_ci95_pa"]]
+    assert covered / 2000 == pytest.approx([0.95, 0.95], abs=0.015)
+
+
 def test_a_shear_box_change_reads_its_coulomb_line():
     sigma = np.repeat([1e3, 4e3, 10e3], 3)
     before, after = (c + sigma * math.tan(math.radians(phi)) for c, phi in ((5000.0, 50.0),
