@@ -124,6 +124,19 @@ LIGGGHTS_AGREEMENT_NOTE = {
 }
 
 
+PEAK_AGREEMENT_COLUMNS = [
+    "confining_pressure_pa", "yade_specimens", "yade_mean_peak_sigma1_pa",
+    "yade_mean_peak_sigma1_ci95_pa", "liggghts_specimens", "liggghts_mean_peak_sigma1_pa",
+    "liggghts_mean_peak_sigma1_ci95_pa", "difference_fraction", "difference_ci95_fraction",
+    "p_value"]
+PEAK_AGREEMENT_NOTE = (
+    "Peak sigma1 at each confining pressure: the YADE material's specimens (the chosen round) "
+    "and the bin's soil in the triaxial cell (the check's specimens, with the calibration's when "
+    "it calibrated in the cell), each mean with its 95 % interval, and the bin's soil's "
+    "difference as a fraction of YADE's mean with its Welch 95 % interval and p. Two Coulomb "
+    "lines that agree in c and phi can differ between the stresses they were fitted through.")
+
+
 # how each calibration read its specimens' strengths: YADE's, and LIGGGHTS's by its test
 STRENGTH_READING = {
     "yade": "peak sigma1",
@@ -291,6 +304,8 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
                      "test", "friction_angle_difference_deg", "friction_angle_difference_ci95_deg",
                      "cohesion_difference_fraction", "cohesion_difference_ci95_fraction", "agreed"])),
                  _note(AGREEMENT_NOTE + LIGGGHTS_AGREEMENT_NOTE[calibration["liggghts_test"]]),
+                 _table(pd.DataFrame(calibration["peak_agreement"], columns=PEAK_AGREEMENT_COLUMNS)),
+                 _note(PEAK_AGREEMENT_NOTE),
                  _note(quasi_static_words(calibration["quasi_static"]))),
         _section("Figures", *figure_html),
         *([_size_study(summary["size_study"], size_study_table)] if size_study_table else []),

@@ -11,6 +11,7 @@ import pandas as pd
 
 from dempipe.atomic import read_json, write_json
 from dempipe.plan import CALIBRATION_TEMPLATES, FIGURE, PROVENANCE, calibration_stage, prefixed
+from dempipe.stats import mean_ci95, welch
 from dempipe.sweep import GRID
 
 
@@ -65,6 +66,32 @@ def virtual_test_agreement(yade: dict, liggghts: dict, yade_box: dict,
             "cohesion_difference_ci95_fraction": math.hypot(other["cohesion_ci95_pa"],
                                                             yade["cohesion_ci95_pa"]) / reference,
             "agreed": bool(abs(dphi) <= AGREEMENT_DEG and abs(dc) <= AGREEMENT_FRACTION)})
+    return rows
+
+
+def peak_agreement(yade_peaks: list[dict], bin_peaks: list[dict]) -> list[dict]:
+    """The bin's soil against the YADE material stress by stress: at each confining pressure
+    both tested with two specimens or more, each one's mean peak sigma1 with its 95 %
+    half-width, and their difference (the bin's soil less YADE's) as a fraction of YADE's mean
+    with its Welch half-width. Two lines that agree in c and phi can still differ between the
+    stresses they were fitted through."""
+    peaks = {name: pd.DataFrame(records).groupby("confining_pressure_pa").peak_sigma1_pa
+             for name, records in (("yade", yade_peaks), ("liggghts", bin_peaks))}
+    rows = []
+    for stress in sorted(set(peaks["yade"].groups) & set(peaks["liggghts"].groups)):
+        samples = {name: group.get_group(stress).to_numpy() for name, group in peaks.items()}
+        if min(len(values) for values in samples.values()) < 2:
+            continue
+        row = {"confining_pressure_pa": float(stress)}
+        for name, values in samples.items():
+            mean, half_width = mean_ci95(values)
+            row.update({f"{name}_specimens": len(values), f"{name}_mean_peak_sigma1_pa": mean,
+                        f"{name}_mean_peak_sigma1_ci95_pa": half_width})
+        difference = welch(samples["liggghts"], samples["yade"])
+        yade_mean = row["yade_mean_peak_sigma1_pa"]
+        rows.append({**row, "difference_fraction": difference["difference"] / yade_mean,
+                     "difference_ci95_fraction": difference["ci95"] / yade_mean,
+                     "p_value": difference["p_value"]})
     return rows
 
 
@@ -137,6 +164,11 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
                 "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg",
                 "specimens", "porosity_consolidated", "peaks_at_end")},
             "test_agreement": virtual_test_agreement(material, liggghts, shear, liggghts_triaxial),
+            # the bin's soil in the cell (its check, and its calibration's cells when it
+            # calibrated there) against the YADE material at each confining pressure
+            "peak_agreement": peak_agreement(
+                material["peaks"], liggghts_triaxial["peaks"]
+                + (liggghts["peaks"] if liggghts["test"] == "triaxial" else [])),
             # the shared calibration folders (results/calibrations/<engine>/<key>/) used
             "calibration_keys": {engine: os.path.basename(os.path.dirname(inputs[f"{engine}_material"]))
                                  for engine in ("yade", "liggghts")},

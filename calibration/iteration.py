@@ -212,6 +212,8 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
         "specimens_for_tolerance": needed,
         # whether the Coulomb line fits the peaks' means at each stress (mohr.lack_of_fit)
         "lack_of_fit": chosen["lack_of_fit"],
+        # the chosen round's specimens: stress, seed and peak (its fit.json's)
+        "peaks": chosen["peaks"],
         "micro": micro,
         **model_parameters(engine, micro, sections),
     }

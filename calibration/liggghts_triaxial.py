@@ -179,6 +179,7 @@ def tabulate_liggghts_triaxial(runs, table_path, fit_path) -> dict:
            "specimens": len(table),
            "porosity_consolidated": [float(table.porosity_consolidated.min()),
                                      float(table.porosity_consolidated.max())],
-           "peaks_at_end": int(table.peak_at_end.sum())}
+           "peaks_at_end": int(table.peak_at_end.sum()),
+           "peaks": table[["confining_pressure_pa", "seed", "peak_sigma1_pa"]].to_dict(orient="records")}
     write_json(fit_path, fit)
     return fit

@@ -35,6 +35,12 @@ def material(engine: str, c: float, phi: float, converged: bool) -> dict:
             "converged_means": "c within +- 706.5 Pa (10 % of c) and phi within +- 1 deg",
             "iterations": 3, "converged": converged, "micro": {"friction": 0.3, "strength_scale": 1.2},
             "target": TARGET, "test": "triaxial" if engine == "yade" else "shear_box", engine: model,
+            # synthetic peaks of the chosen round: YADE's at the quick config's 10 and 40 kPa,
+            # LIGGGHTS's (read only when it calibrated in the cell) two more at 10 kPa
+            "peaks": [{"confining_pressure_pa": stress, "seed": seed, "peak_sigma1_pa": peak}
+                      for stress, peaks in (({10e3: (48e3, 50e3, 52e3), 40e3: (140e3, 145e3, 150e3)})
+                                            if engine == "yade" else {10e3: (51e3, 52e3)}).items()
+                      for seed, peak in enumerate(peaks, start=1)],
             # YADE's at two stresses (nothing to test), LIGGGHTS's at three
             "lack_of_fit": None if engine == "yade" else {
                 "f": 0.8, "lack_dof": 1, "pure_dof": 6, "p_value": 0.41, "offsets": [
@@ -93,7 +99,11 @@ def run(tmp_path):
         "liggghts_triaxial_fit": write(out / "liggghts_triaxial/fit.json", {
             "cohesion_pa": 1720.0, "friction_angle_deg": 17.7, "cohesion_ci95_pa": 715.0,
             "friction_angle_ci95_deg": 3.9, "specimens": 9, "porosity_consolidated": [0.359, 0.372],
-            "peaks_at_end": 0}),
+            "peaks_at_end": 0,
+            # synthetic: 3 % above YADE's mean at 10 kPa, 14 % below at 40 kPa
+            "peaks": [{"confining_pressure_pa": stress, "seed": seed, "peak_sigma1_pa": peak}
+                      for stress, peaks in ((10e3, (50.5e3, 51.5e3, 52.5e3)), (40e3, (120e3, 125e3, 130e3)))
+                      for seed, peak in enumerate(peaks, start=4)]}),
         "drafts": write(out / "passes/draft.csv", pool_replicates(passes)),
     }
     write(out / "passes/passes.csv", passes)
@@ -124,6 +134,13 @@ def test_the_summary_gathers_and_derives(run):
     calibration = summary["calibration"]
     assert calibration["calibration_keys"] == {"yade": "0123456789ab", "liggghts": "abcdef012345"}
     assert calibration["yade_lack_of_fit"] is None
+    # the check's cells against YADE's specimens, stress by stress (Welch)
+    low, high = calibration["peak_agreement"]
+    assert (low["confining_pressure_pa"], low["yade_specimens"], low["liggghts_specimens"]) == (10e3, 3, 3)
+    assert low["difference_fraction"] == pytest.approx(0.03) and low["p_value"] > 0.05
+    assert high["difference_fraction"] == pytest.approx(-20 / 145)
+    assert high["p_value"] < 0.05 and high["difference_ci95_fraction"] < -high["difference_fraction"]
+    assert high["liggghts_mean_peak_sigma1_ci95_pa"] == pytest.approx(4.303 * 5e3 / 3**0.5, rel=1e-3)
     assert calibration["liggghts_lack_of_fit"]["p_value"] == 0.41
     agreement = {row["test"]: row for row in calibration["test_agreement"]}
     assert agreement["yade_shear_box"]["friction_angle_difference_deg"] == pytest.approx(12.2)
@@ -202,6 +219,8 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "9 specimens" in row and "porosity 0.359-0.372" in row
     assert "NOT converged" in page and "do NOT lie inside the tolerance" in page
     assert "about 14 specimens would narrow them to it" in page
+    # the two soils stress by stress under the agreement of their lines
+    assert "Peak sigma1 at each confining pressure" in page and "difference_ci95_fraction" in page
     # whether each engine's Coulomb line fits its peaks' means, or why that is not tested
     assert "its straightness is not tested (that takes three stresses" in page
     assert ("no bend off it is resolved (lack of fit F(1, 6) = 0.8, p = 0.41; the 4000 Pa peaks' "
@@ -239,6 +258,9 @@ def test_a_soil_calibrated_in_the_cell_is_named_by_its_test_in_the_report(run, t
     assert "liggghts_triaxial_check" in page and "<td>liggghts_triaxial</td>" in page
     # and the note under the agreement table compares what this soil was calibrated in
     assert "calibrated to the same target in the test the target was measured with" in page
+    # its calibration's own cells join the check's in the stress-by-stress comparison
+    summary = json.loads((out / "summary.json").read_text())
+    assert [row["liggghts_specimens"] for row in summary["calibration"]["peak_agreement"]] == [5, 3]
     assert "the passes run the weaker soil" not in page
 
 

@@ -203,6 +203,11 @@ def test_quick_dag_end_to_end(quick_run):
     offsets = cal["liggghts_lack_of_fit"]["offsets"]
     assert [o["stress_pa"] for o in offsets] == [1000, 4000, 10000]
     assert all(o["specimens"] == 3 and o["offset_ci95_pa"] > 0 for o in offsets)
+    # the bin's soil in the cell beside the YADE material at each of YADE's pressures
+    assert [row["confining_pressure_pa"] for row in cal["peak_agreement"]] == [10000, 40000]
+    assert all(row["yade_specimens"] == 3 and row["liggghts_specimens"] == 3
+               and row["liggghts_mean_peak_sigma1_pa"] > row["confining_pressure_pa"]
+               for row in cal["peak_agreement"])
     # the passes run the calibrated soil: its plasticity depth is in every pass deck
     depth = liggghts["liggghts"]["plasticity_depth"]
     for deck in (out / "passes").rglob("pass.in"):
