@@ -12,7 +12,7 @@ import math
 import pandas as pd
 
 from calibration.materials import read_micro
-from calibration.mohr import fit_envelope
+from calibration.peaks import fit_peaks
 from calibration.shear_box import NO_PEAK_SMOOTHING, moving_mean
 from calibration.triaxial import summarise_curve
 from dempipe import contact
@@ -173,9 +173,10 @@ def tabulate_liggghts_cells(runs, table_path) -> pd.DataFrame:
 
 def tabulate_liggghts_triaxial(runs, table_path, fit_path) -> dict:
     """The check's strength table (``tabulate_liggghts_cells``) and the Coulomb line through
-    its peaks with its 95 % intervals."""
+    its peaks with its 95 % intervals, read as the calibrations read theirs (at the nominal
+    confining pressures)."""
     table = tabulate_liggghts_cells(runs, table_path)
-    fit = {**fit_envelope(table.sigma3_pa, table.peak_sigma1_pa).as_dict(),
+    fit = {**fit_peaks(table, "triaxial").as_dict(),
            "specimens": len(table),
            "porosity_consolidated": [float(table.porosity_consolidated.min()),
                                      float(table.porosity_consolidated.max())],
