@@ -12,6 +12,7 @@ import yaml
 
 from analysis.study import NO_MEASUREMENT
 from calibration.first_round import keyed_plan
+from calibration.peaks import fit_peaks
 from calibration.targets import resolve_target
 from dempipe.config import load_config, validate_config
 from dempipe.render import sha256_text
@@ -203,6 +204,10 @@ def test_quick_dag_end_to_end(quick_run):
     offsets = cal["liggghts_lack_of_fit"]["offsets"]
     assert [o["stress_pa"] for o in offsets] == [1000, 4000, 10000]
     assert all(o["specimens"] == 3 and o["offset_ci95_pa"] > 0 for o in offsets)
+    # the check reads its cells as the calibrations read theirs: at the nominal pressures
+    check = json.loads((out / "liggghts_triaxial" / "fit.json").read_text())
+    cells = pd.read_csv(out / "liggghts_triaxial" / "strength.csv")
+    assert check["friction_angle_deg"] == pytest.approx(fit_peaks(cells, "triaxial").friction_angle, rel=1e-9)
     # the bin's soil in the cell beside the YADE material at each of YADE's pressures
     assert [row["confining_pressure_pa"] for row in cal["peak_agreement"]] == [10000, 40000]
     assert all(row["yade_specimens"] == 3 and row["liggghts_specimens"] == 3
