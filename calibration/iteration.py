@@ -184,9 +184,9 @@ def write_history(fit_paths, history_csv, history_md, material_path, *, engine: 
                            + f"\nChosen: iteration {chosen['iteration']}"
                            + (" (converged)" if chosen["converged"] else
                               " (NOT converged: closest to the target)")
-                           + f": c = {chosen['cohesion_pa']:.4g} +- {chosen['cohesion_ci95_pa']:.2g} Pa, "
+                           + f": c = {chosen['cohesion_pa']:.0f} +- {chosen['cohesion_ci95_pa']:.0f} Pa, "
                            f"phi = {chosen['friction_angle_deg']:.4g} +- "
-                           f"{chosen['friction_angle_ci95_deg']:.2g} deg (95 % intervals of the "
+                           f"{chosen['friction_angle_ci95_deg']:.2f} deg (95 % intervals of the "
                            f"fit through {chosen['points']} specimens' peaks); the intervals "
                            + interval_words(inside, needed, chosen["points"])
                            + ". The line: " + straightness_words(chosen["lack_of_fit"]) + ".\n")

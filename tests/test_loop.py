@@ -217,6 +217,8 @@ def test_history_and_material_files_from_synthetic_fits(tmp_path):
     # rounds without a change from the one before (no shared specimens) leave it blank
     assert "nan" not in text
     assert "Chosen: iteration 2 (converged)" in text and "do NOT lie" in text
+    # its line's numbers as a reader writes them, not "9e+02"
+    assert "c = 6900 +- 900 Pa, phi = 32.4 +- 0.50 deg" in text
     assert "about 15 specimens would narrow them" in text
     # the chosen round's line, and the stress whose mean lies furthest off it for its interval
     assert material["lack_of_fit"]["p_value"] == 0.048
