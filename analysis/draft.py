@@ -41,7 +41,7 @@ import pandas as pd
 
 from analysis.rupture import pass_rupture_distance
 from dempipe.atomic import read_json, read_print_table, write_csv, write_json
-from dempipe.stats import t_975
+from dempipe.stats import mean_ci95, t_975
 from dempipe.sweep import GRID
 from meshes.tool import metadata_path
 
@@ -146,7 +146,7 @@ def pool_replicates(passes: pd.DataFrame, swept=()) -> pd.DataFrame:
         n = len(group)
         means = group.draft_mean_n.to_numpy()
         spread = float(np.std(means, ddof=1)) if n > 1 else 0.0
-        ci = t_975(n - 1) * spread / math.sqrt(n) if n > 1 else group.draft_ci95_n.iloc[0]
+        ci = mean_ci95(means)[1] if n > 1 else group.draft_ci95_n.iloc[0]
         if pd.isna(ci):
             only = group.iloc[0]
             raise DraftError(f"{dict(zip(columns, condition))} on one bed: "
