@@ -73,15 +73,25 @@ def _points(x, y, x_name: str, y_name: str) -> tuple[np.ndarray, np.ndarray]:
     return x, y
 
 
+def _design(x: np.ndarray) -> np.ndarray:
+    """The design matrix [x, 1] of the line y = a x + b."""
+    return np.column_stack([x, np.ones_like(x)])
+
+
+def _unscaled_covariance(x: np.ndarray) -> np.ndarray:
+    """(X^T X)^-1 of the line's design: the covariance of (a, b) per unit residual variance."""
+    design = _design(x)
+    return np.linalg.inv(design.T @ design)
+
+
 def _line(x: np.ndarray, y: np.ndarray):
     """Least-squares y = a x + b: (a, b, covariance of (a, b) or NaNs, R^2)."""
-    design = np.column_stack([x, np.ones_like(x)])
-    (a, b), *_ = np.linalg.lstsq(design, y, rcond=None)
+    (a, b), *_ = np.linalg.lstsq(_design(x), y, rcond=None)
     residual = y - (a * x + b)
     total = np.sum((y - y.mean()) ** 2)
     r_squared = 1.0 - np.sum(residual**2) / total if total > 0 else 1.0
     if x.size > 2:
-        covariance = np.sum(residual**2) / (x.size - 2) * np.linalg.inv(design.T @ design)
+        covariance = np.sum(residual**2) / (x.size - 2) * _unscaled_covariance(x)
     else:
         covariance = np.full((2, 2), np.nan)
     return float(a), float(b), covariance, float(r_squared)
@@ -192,8 +202,7 @@ def paired_change(kind: str, stress, before, after) -> dict:
     if x.size < 3:
         return {**change, "friction_angle_change_ci95_deg": math.nan,
                 "cohesion_change_ci95_pa": math.nan}
-    design = np.column_stack([x, np.ones_like(x)])
-    unscaled = np.linalg.inv(design.T @ design)
+    unscaled = _unscaled_covariance(x)
     residuals = np.column_stack([y - (fit.slope * x + fit.intercept)
                                  for y, fit in ((y0, first), (y1, last))])
     # the two fits' residual covariance: (before, after) x (before, after)
