@@ -193,6 +193,19 @@ def quasi_static_words(quasi_static: dict) -> str:
     return "Loading rate: " + "; ".join(parts) + "."
 
 
+def bed_words(soil_bin: dict, cell_porosity: list[float]) -> str:
+    """Where the bed's figures are measured, and its packing beside the cells' the bin's soil
+    was checked in."""
+    low, high = cell_porosity
+    return (f"Bulk density, packing fraction and porosity are the bed's interior's: one largest "
+            f"diameter clear of its floor, its surface and every side wall, where a core sampler "
+            f"would go (the density correction brings this to the target). Across the whole bin "
+            f"area the core holds {soil_bin['core_packing_fraction']:.3f} solid, less by the "
+            f"looser layer the spheres pack against a flat wall. The bin's soil in its "
+            f"triaxial cells consolidated to porosity {low:.3f}-{high:.3f}; this bed's interior "
+            f"holds {soil_bin['porosity']:.3f}.")
+
+
 def _duration(seconds: float) -> str:
     """Engine time in words: whole hours from 10 h, tenths of an hour from 1 h, else minutes."""
     hours = seconds / 3600
@@ -315,7 +328,9 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
         _section("Table 3: model parameters",
                  _table(_parameters({e: read_json(inputs[f"material_{e}"]) for e in ENGINES}))),
         _section("Table 4: soil key", _table(soil_types().reset_index())),
-        _section("Soil bin", _table(pd.DataFrame([summary["soil_bin"]]))),
+        _section("Soil bin", _table(pd.DataFrame([summary["soil_bin"]])),
+                 _note(bed_words(summary["soil_bin"],
+                                 calibration["liggghts_triaxial"]["porosity_consolidated"]))),
         _section("Draft grid", _note(DRAFT_NOTE), _table(pd.read_csv(inputs["drafts"]))),
         _section("Quadratic fit of draft over speed and rake", *fit_parts),
         _effects_section(read_json(inputs["effects"])),

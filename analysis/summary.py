@@ -111,9 +111,11 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
     size_study = inputs.get("size_study_summary")
     return {
         "config": config_name,
+        # the interior's (clear of floor, surface and side walls), and the core's across the
+        # whole bin, the walls' looser layer in it (soil_bin.packing)
         "soil_bin": {key: packing[key] for key in (
             "particles", "bulk_density_kg_m3", "target_bulk_density_kg_m3", "porosity",
-            "packing_fraction", "bed_height_m", "surface_height_m")},
+            "packing_fraction", "core_packing_fraction", "bed_height_m", "surface_height_m")},
         "calibration": {
             "target_cohesion_pa": material["target"]["cohesion_pa"],
             "target_friction_angle_deg": material["target"]["friction_angle_deg"],

@@ -3,12 +3,18 @@
 The bed height is what a ruler laid on the surface would read: the bin floor is cut into
 square columns one largest-particle diameter wide and the highest particle top in each column
 is averaged. Working depths are measured from the mass-equivalent surface instead (the level
-where the solid-fraction profile falls to half its core value), which lies below the ruler. The bulk density, packing fraction, porosity and void ratio are those of the
-bed's core: the full bin area between one largest diameter above the floor and one below that
-surface, where neither the floor's ordering nor the rough surface counts (with 62 mm spheres
-the surface alone would lower a 0.8 m bed's average by several per cent). The whole bed's
-figures under the ruler height are reported beside them (``bed_*``). Volumes are exact: each
-sphere counts with its volume between the two planes, so nothing depends on binning.
+where the solid-fraction profile falls to half its core value), which lies below the ruler.
+
+The bulk density, packing fraction, porosity and void ratio are those of the bed's interior,
+where a core sampler would be pushed in a real bin: between one largest diameter above the
+floor and one below that surface, and one largest diameter clear of each side wall. Against a
+flat wall spheres this size pack a looser layer that a bin's fine soil does not have (in the
+paper's 1 m wide bin it lowers the whole width's solid fraction by 0.018-0.020 over five beds,
+measured), and with 62 mm spheres the rough surface alone would lower a 0.8 m bed's average by
+several per cent. The core across the whole bin area (``core_*``) and the whole bed under the
+ruler height (``bed_*``) are reported beside them. Volumes between the horizontal planes are
+exact (each sphere counts with its volume between them); across the side planes a sphere
+counts whole where its centre lies, an unbiased estimate for a uniform packing.
 """
 
 from __future__ import annotations
@@ -85,10 +91,14 @@ def mass_surface_height(frame: pd.DataFrame, length: float, width: float, core_f
 
 def packing_summary(frame: pd.DataFrame, length: float, width: float,
                     target_bulk_density: float) -> dict:
-    """Particles, bed height, bulk density, packing fraction, porosity and void ratio."""
+    """Particles, bed height, and the interior's bulk density, packing fraction, porosity and
+    void ratio (with the core's across the whole bin and the whole bed's)."""
     if frame.empty:
         raise DumpError("the bed holds no particles")
     cell = 2.0 * float(frame.radius.max())
+    if min(length, width) <= 3 * cell:
+        raise DumpError(f"the bin ({length:.3g} x {width:.3g} m) is under three largest diameters "
+                        "across: it has no interior clear of its walls to measure")
     height = bed_height(frame.x, frame.y, frame.z + frame.radius, length, width, cell)
     if height <= 3 * cell:
         raise DumpError(f"the bed ({height:.3g} m) is under three largest diameters deep: it has "
@@ -98,13 +108,17 @@ def packing_summary(frame: pd.DataFrame, length: float, width: float,
     solid_density = frame.mass / sphere_volume
     core_solid = slab_volume(frame.z, frame.radius, cell, height - cell)
     core_volume = length * width * (height - 2 * cell)
-    fraction = float(core_solid.sum() / core_volume)
-    bulk = float((core_solid * solid_density).sum() / core_volume)
+    core_fraction = float(core_solid.sum() / core_volume)
+    inside = ((frame.x >= cell) & (frame.x <= length - cell)
+              & (frame.y >= cell) & (frame.y <= width - cell)).to_numpy()
+    interior_volume = (length - 2 * cell) * (width - 2 * cell) * (height - 2 * cell)
+    fraction = float(core_solid[inside].sum() / interior_volume)
+    bulk = float((core_solid * solid_density)[inside].sum() / interior_volume)
     return {
         "particles": int(len(frame)),
         "bed_height_m": height,
         # where a working depth is measured from (the tool is placed below it)
-        "surface_height_m": mass_surface_height(frame, length, width, fraction, cell,
+        "surface_height_m": mass_surface_height(frame, length, width, core_fraction, cell,
                                                 start=height - 2 * cell),
         "bulk_density_kg_m3": bulk,
         "target_bulk_density_kg_m3": target_bulk_density,
@@ -112,6 +126,8 @@ def packing_summary(frame: pd.DataFrame, length: float, width: float,
         "packing_fraction": fraction,
         "porosity": 1.0 - fraction,
         "void_ratio": (1.0 - fraction) / fraction,
+        "core_bulk_density_kg_m3": float((core_solid * solid_density).sum() / core_volume),
+        "core_packing_fraction": core_fraction,
         "bed_bulk_density_kg_m3": float(frame.mass.sum()) / volume,
         "bed_packing_fraction": float(sphere_volume.sum()) / volume,
     }

@@ -47,6 +47,26 @@ def test_lattice_packing_is_pi_over_six():
     assert summary["bulk_density_kg_m3"] == pytest.approx(math.pi / 6)
 
 
+def test_the_interior_leaves_out_a_looser_layer_against_the_side_walls():
+    # Synthetic: a 6 x 6 x 4 simple-cubic stack whose ring of columns against the walls lacks
+    # its second layer, as spheres pack looser against a flat wall
+    r, volume = 0.5, 4 / 3 * math.pi * 0.125
+    sites = [(a, b, c) for a, b, c in np.ndindex(6, 6, 4)
+             if not (c == 1 and (a in (0, 5) or b in (0, 5)))]
+    frame = pd.DataFrame([(i, 1, r + a, r + b, r + c, r, volume) for i, (a, b, c) in
+                          enumerate(sites, start=1)], columns=["id", "type", "x", "y", "z", "radius", "mass"])
+    summary = packing_summary(frame, 6.0, 6.0, target_bulk_density=1.0)
+    # the interior (one diameter clear of every wall) is the full lattice; the core across the
+    # bin holds the ring's gap: 20 of 36 columns at half their solid between z = 1 and 3
+    assert summary["packing_fraction"] == pytest.approx(math.pi / 6)
+    assert summary["bulk_density_kg_m3"] == pytest.approx(math.pi / 6)
+    assert summary["core_packing_fraction"] == pytest.approx(math.pi / 6 * (1 - 10 / 36))
+    assert summary["core_bulk_density_kg_m3"] == pytest.approx(math.pi / 6 * (1 - 10 / 36))
+    # a bin three diameters across has no interior left between its walls' layers
+    with pytest.raises(DumpError, match=r"the bin \(6 x 3 m\) is under three largest diameters across"):
+        packing_summary(frame, 6.0, 3.0, target_bulk_density=1.0)
+
+
 def test_mass_equivalent_surface_of_a_lattice_and_of_a_half_filled_top_layer():
     frame = parse_dump(synthetic_lattice_dump())
     # four touching layers: their solid would end at z = 4 at the core's packing

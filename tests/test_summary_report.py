@@ -80,7 +80,7 @@ def run(tmp_path):
     inputs = {
         "packing": write(out / "soil_bin/packing.json", {
             "particles": 900, "bulk_density_kg_m3": 1849.0, "target_bulk_density_kg_m3": 1850.0,
-            "porosity": 0.41, "packing_fraction": 0.59, "bed_height_m": 0.33, "surface_height_m": 0.315}),
+            "porosity": 0.41, "packing_fraction": 0.59, "core_packing_fraction": 0.575, "bed_height_m": 0.33, "surface_height_m": 0.315}),
         "yade_material": write(tmp_path / "results/calibrations/yade/0123456789ab/material.json",
                                material("yade", 7000.0, 32.5, True)),
         "liggghts_material": liggghts_material,
@@ -234,6 +234,11 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     # and what converged means, beside the target
     row = page[page.index("<td>target</td>"):]
     assert "converged means c within +- 706.5 Pa" in row[:row.index("</tr>")]
+    # where the bed's packing was measured, beside the cells the bin's soil was checked in
+    note = page[page.index("Bulk density, packing fraction and porosity are the bed"):]
+    note = note[:note.index("</p>")]
+    assert "the whole bin area the core holds 0.575 solid" in note
+    assert "consolidated to porosity 0.359-0.372; this bed" in note and "interior holds 0.410." in note
     # and how fast each test loaded: the quick triaxial is quasi-static, its 300-sphere box
     # (0.02 m/s over 0.255 m, at 1 kPa) is not
     rate = page[page.index("Loading rate:"):]
