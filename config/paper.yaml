@@ -77,8 +77,10 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # (the LIGGGHTS cell runs on to 15 %)
   yade_stop_after_drop: 0.2
   # A periodic cell: no wall layer, so the specimen is the packing's interior. Consolidated
-  # with friction 0.1 it holds the bed's porosity, 1 - 1850/3080 = 0.40 (measured 0.396 at
-  # 1 kPa, 0.405 at 10 kPa; frictionless it packs to 0.36, between walls to 0.42).
+  # with friction 0.1 it holds 1 - 1850/3080 = 0.40, the paper's bulk density at this solid
+  # density (measured 0.396 at 1 kPa, 0.405 at 10 kPa; frictionless it packs to 0.36, between
+  # walls to 0.42). The LIGGGHTS bed packs looser (0.455 in its interior) and takes the
+  # bulk density through its own solid density (soil_bin.packing).
   boundary: periodic
   consolidation_friction: 0.1
 

@@ -74,7 +74,7 @@ triaxial:                         # Table 2's stresses: 1 and 10 kPa, and one be
   # YADE's specimen stops once sigma1 has fallen 20 % below its peak, as ASTM D4767 allows
   # (the LIGGGHTS cell runs on to 15 %)
   yade_stop_after_drop: 0.2
-  boundary: periodic              # as config/paper.yaml: the bed's porosity, no wall layer
+  boundary: periodic              # as config/paper.yaml: porosity 1 - 1850/3080, no wall layer
   consolidation_friction: 0.1
 
 shear_box:
