@@ -205,10 +205,11 @@ study:                            # Figs. 12-14: rake x speed at 20 cm; Fig. 11:
     rake_deg: 15
     speed_m_s: 3.6
     depth_m: 0.12
-    # two more beds for this pass alone: on the soil shipped here its 95 % interval was
-    # 11.1 % of its mean on four beds (9.33 +- 1.03 kN) and 8.1 % on five (9.44 +- 0.76 kN),
-    # measured at 9065a47
-    replicates: 5
+    # five more beds for this pass alone: with the beds' density read in their interior
+    # (9b33add) its 95 % interval was 12.3 % of its mean on five beds (9.03 +- 1.11 kN) and
+    # 8.1 % on eight (9.47 +- 0.77 kN); each bed and its pass take about 105 s of engine time
+    # (measured)
+    replicates: 8
   # three settled beds (packing seeds 1, 2, 3): every pass runs on each; rake angles are
   # compared on the same bed (paired differences)
   replicates: 3
