@@ -128,8 +128,10 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
   plasticity_depth: 0.025837832895812467
   adhesion_stiffness_ratio: 1.0   # kc / Kn
-  # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
-  # unloaded before use, the way a soil bin is compacted.
+  # The bed (a plate on its surface) and each cell specimen (from all sides) are pressed at
+  # this stress and unloaded before use. The paths differ, and this soil's strength follows
+  # them: cells pressed along one axis, as the plate presses the bed, read c = 2360 +- 483 Pa
+  # against 6944 +- 593 (measured, docs/physics.md).
   compaction_stress_pa: 40000
   max_iterations: 4
 
