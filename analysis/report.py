@@ -193,9 +193,20 @@ def quasi_static_words(quasi_static: dict) -> str:
     return "Loading rate: " + "; ".join(parts) + "."
 
 
-def bed_words(soil_bin: dict, cell_porosity: list[float]) -> str:
-    """Where the bed's figures are measured, and its packing beside the cells' the bin's soil
-    was checked in."""
+# how each LIGGGHTS calibration test presses its specimens at the compaction stress
+PRESSED = {"shear_box": "its calibration's box specimens by their lid, along one axis too, "
+                        "the triaxial check's cells from all sides",
+           "triaxial": "its calibration's and check's cells from all sides"}
+COMPACTION_PATH_NOTE = (
+    " This soil's strength follows the path: on the paper config's soil, cells pressed along "
+    "one axis as the plate presses the bed read a third of the cohesion of cells pressed from "
+    "all sides (c = 2360 +- 483 Pa against 6944 +- 593 Pa; docs/physics.md, \"The cell "
+    "compacted as the bed is\"), so the bed is not shown to hold the calibrated soil.")
+
+
+def bed_words(soil_bin: dict, cell_porosity: list[float], test: str) -> str:
+    """Where the bed's figures are measured, its packing beside the cells' the bin's soil was
+    checked in, and how each was pressed (``test``: the LIGGGHTS calibration's)."""
     low, high = cell_porosity
     return (f"Bulk density, packing fraction and porosity are the bed's interior's: one largest "
             f"diameter clear of its floor, its surface and every side wall, where a core sampler "
@@ -203,7 +214,8 @@ def bed_words(soil_bin: dict, cell_porosity: list[float]) -> str:
             f"area the core holds {soil_bin['core_packing_fraction']:.3f} solid, less by the "
             f"looser layer the spheres pack against a flat wall. The bin's soil in its "
             f"triaxial cells consolidated to porosity {low:.3f}-{high:.3f}; this bed's interior "
-            f"holds {soil_bin['porosity']:.3f}.")
+            f"holds {soil_bin['porosity']:.3f}. At the compaction stress the bed was pressed by "
+            f"a plate, {PRESSED[test]}." + COMPACTION_PATH_NOTE)
 
 
 def _duration(seconds: float) -> str:
@@ -330,7 +342,8 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
         _section("Table 4: soil key", _table(soil_types().reset_index())),
         _section("Soil bin", _table(pd.DataFrame([summary["soil_bin"]])),
                  _note(bed_words(summary["soil_bin"],
-                                 calibration["liggghts_triaxial"]["porosity_consolidated"]))),
+                                 calibration["liggghts_triaxial"]["porosity_consolidated"],
+                                 calibration["liggghts_test"]))),
         _section("Draft grid", _note(DRAFT_NOTE), _table(pd.read_csv(inputs["drafts"]))),
         _section("Quadratic fit of draft over speed and rake", *fit_parts),
         _effects_section(read_json(inputs["effects"])),

@@ -239,6 +239,9 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     note = note[:note.index("</p>")]
     assert "the whole bin area the core holds 0.575 solid" in note
     assert "consolidated to porosity 0.359-0.372; this bed" in note and "interior holds 0.410." in note
+    # and how each was pressed: this run calibrated in the box, whose lid presses along one axis
+    assert "pressed by a plate, its calibration&#39;s box specimens by their lid" in note
+    assert "the bed is not shown to hold the calibrated soil" in note
     # and how fast each test loaded: the quick triaxial is quasi-static, its 300-sphere box
     # (0.02 m/s over 0.255 m, at 1 kPa) is not
     rate = page[page.index("Loading rate:"):]
