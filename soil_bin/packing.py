@@ -108,12 +108,13 @@ def packing_summary(frame: pd.DataFrame, length: float, width: float,
     solid_density = frame.mass / sphere_volume
     core_solid = slab_volume(frame.z, frame.radius, cell, height - cell)
     core_volume = length * width * (height - 2 * cell)
+    core_mass = core_solid * solid_density
     core_fraction = float(core_solid.sum() / core_volume)
     inside = ((frame.x >= cell) & (frame.x <= length - cell)
               & (frame.y >= cell) & (frame.y <= width - cell)).to_numpy()
     interior_volume = (length - 2 * cell) * (width - 2 * cell) * (height - 2 * cell)
     fraction = float(core_solid[inside].sum() / interior_volume)
-    bulk = float((core_solid * solid_density)[inside].sum() / interior_volume)
+    bulk = float(core_mass[inside].sum() / interior_volume)
     return {
         "particles": int(len(frame)),
         "bed_height_m": height,
@@ -126,7 +127,7 @@ def packing_summary(frame: pd.DataFrame, length: float, width: float,
         "packing_fraction": fraction,
         "porosity": 1.0 - fraction,
         "void_ratio": (1.0 - fraction) / fraction,
-        "core_bulk_density_kg_m3": float((core_solid * solid_density).sum() / core_volume),
+        "core_bulk_density_kg_m3": float(core_mass.sum() / core_volume),
         "core_packing_fraction": core_fraction,
         "bed_bulk_density_kg_m3": float(frame.mass.sum()) / volume,
         "bed_packing_fraction": float(sphere_volume.sum()) / volume,
