@@ -72,8 +72,11 @@ def test_bed_settles_to_a_random_packing(settled_bed, quick):
     assert record["reported"]["settled"] == 1
     assert record["reported"]["kinetic_energy_per_particle_j"] < quick["fill"]["settle_kinetic_energy_j"]
     # Random packings of frictional spheres in a box hold 0.55-0.64 solid; walls and the rough
-    # surface lower the bed average a little below the core value.
+    # surface lower the bed average a little below the core value, and the looser layer the
+    # spheres pack against the side walls lowers the core across the whole bin below its
+    # interior's.
     assert 0.50 < summary["bed_packing_fraction"] < summary["packing_fraction"] < 0.66
+    assert summary["bed_packing_fraction"] < summary["core_packing_fraction"] < summary["packing_fraction"]
     density = quick["particles"]["density_kg_m3"]
     # masses in the dump carry six digits
     assert summary["bulk_density_kg_m3"] == pytest.approx(summary["packing_fraction"] * density, rel=1e-5)
