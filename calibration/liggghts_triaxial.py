@@ -3,7 +3,9 @@ the calibration targets were measured with. It is the LIGGGHTS loop's test when
 ``liggghts_soil.calibration_test`` is ``triaxial``, and a check of the calibrated soil either
 way (on seeds the calibration did not use when it calibrated in the cell). The cell, its
 specimens, stresses and rates are the YADE triaxial's (config ``triaxial``); the specimen is
-compacted as the bed is."""
+compacted at the bed's stress, from all sides or along one axis as the plate presses the bed
+(``liggghts_soil.cell_compaction``), and loaded along that axis or across it
+(``cell_loading_axis``)."""
 
 from __future__ import annotations
 
@@ -51,6 +53,11 @@ MAX_ISOTROPIC_SEGMENTS = 4000
 # the fastest strain rates of the cell's sides (1/s): compaction, unloading, and while
 # loading the lateral sides at most this many times the axial rate
 COMPACTION_RATE_MAX, UNLOADING_RATE_MAX, LATERAL_RATE_FACTOR = 0.5, 0.05, 3.0
+# On the plate's path the cell is first pressed from all sides to this stress, at most half
+# the compaction stress: a deposited bed carries its own weight before the plate comes (3.6 kPa
+# at 20 cm in the paper's bin). From the cloud the servo closes in at a rate proportional to
+# its target: the quick 150-sphere cell did not reach 2 kPa in its 4000 segments.
+PLATE_PRESTRESS_PA = 4000.0
 
 
 def _cell_side(radii: list[float], count: int) -> float:
@@ -88,6 +95,9 @@ def liggghts_triaxial_context(seed: int, particles: dict, contact_cfg: dict, mod
         # pressed as the bed is, unless the test's own stress is higher
         "compact": int(model["compaction_stress_pa"] > sigma3),
         "compaction_stress": model["compaction_stress_pa"],
+        "compaction_path": model["cell_compaction"],
+        "prestress": min(PLATE_PRESTRESS_PA, 0.5 * model["compaction_stress_pa"]),
+        "loading_axis": model["cell_loading_axis"],
         "segment_steps": segment_steps,
         "segment_time": segment_time,
         "modulus": contact_cfg["shear_stiffness_n_m"] / d_mean,
@@ -153,7 +163,9 @@ def summarise_run(curve_path, provenance_path) -> dict:
             "confining_pressure_pa": provenance["parameters"]["sigma3"],
             "seed": provenance["seed"],
             "particles": provenance["particles"],
-            "porosity_consolidated": provenance["reported"]["porosity_consolidated"]}
+            "porosity_consolidated": provenance["reported"]["porosity_consolidated"],
+            # the sides' stress over the plate's at compaction, on the plate's path alone
+            "compaction_lateral_ratio": provenance["reported"].get("compaction_lateral_ratio")}
 
 
 def cells_table(runs) -> pd.DataFrame:
@@ -171,6 +183,10 @@ def tabulate_liggghts_cells(runs, table_path) -> pd.DataFrame:
     return table
 
 
+def _range(values) -> list[float] | None:
+    return [float(values.min()), float(values.max())] if len(values) else None
+
+
 def tabulate_liggghts_triaxial(runs, table_path, fit_path) -> dict:
     """The check's strength table (``tabulate_liggghts_cells``) and the Coulomb line through
     its peaks with its 95 % intervals, read as the calibrations read theirs (at the nominal
@@ -181,6 +197,7 @@ def tabulate_liggghts_triaxial(runs, table_path, fit_path) -> dict:
            "porosity_consolidated": [float(table.porosity_consolidated.min()),
                                      float(table.porosity_consolidated.max())],
            "peaks_at_end": int(table.peak_at_end.sum()),
+           "compaction_lateral_ratio": _range(table.compaction_lateral_ratio.dropna()),
            "peaks": table[["confining_pressure_pa", "seed", "peak_sigma1_pa"]].to_dict(orient="records")}
     write_json(fit_path, fit)
     return fit

@@ -104,11 +104,17 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
   plasticity_depth: 0.025837832895812467
   adhesion_stiffness_ratio: 1.0   # kc / Kn
-  # The bed (a plate on its surface) and each cell specimen (from all sides) are pressed at
-  # this stress and unloaded before use. The paths differ, and this soil's strength follows
-  # them: cells pressed along one axis, as the plate presses the bed, read c = 2360 +- 483 Pa
-  # against 6944 +- 593 (measured, docs/physics.md).
+  # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
+  # unloaded before use. This soil's strength follows the path, and the paper config's soil was
+  # calibrated in cells pressed from all sides and loaded along z. Pressed as the plate
+  # presses the bed and loaded along z, the check's cells read c = 2360 +- 483 Pa; loaded
+  # along x, as the tool pushes the bed, c = 4555 +- 308 Pa, phi = 34.53 +- 0.92 deg, against
+  # 6944 +- 593 Pa, 32.64 +- 1.64 deg (measured, docs/physics.md). So the bed is not shown to
+  # hold the calibrated soil; recalibrating on the bed's path (cell_compaction: plate,
+  # cell_loading_axis: x, the defaults) is the next step.
   compaction_stress_pa: 40000
+  cell_compaction: isotropic
+  cell_loading_axis: z
   max_iterations: 4
 
 tool:                             # parametric duck-foot sweep (meshes/sweep.py); or give cad: {file: ...}

@@ -118,8 +118,9 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
   plasticity_depth: 0.0010389
   adhesion_stiffness_ratio: 1.0   # kc / Kn
-  # The bed (a plate on its surface) and each shear-box specimen (its lid) are pressed at this
-  # stress and unloaded before use, the way a soil bin is compacted.
+  # The bed (a plate on its surface), each shear-box specimen (its lid) and the triaxial
+  # check's cells (cell_compaction: plate, as the plate presses the bed; loaded along x, as
+  # the tool pushes it: the defaults) are pressed at this stress and unloaded before use.
   compaction_stress_pa: 20000
   max_iterations: 4
 

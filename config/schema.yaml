@@ -491,11 +491,28 @@ properties:
       compaction_stress_pa:
         description: >-
           Stress at which the bed (vertically, a plate on its surface), every shear-box
-          specimen (vertically, its lid) and every triaxial-cell specimen (isotropically,
-          its sides) are compacted, then unloaded, before use.
+          specimen (vertically, its lid) and every triaxial-cell specimen (on cell_compaction's
+          path) are compacted, then unloaded, before use.
         type: number
         minimum: 100
         maximum: 1.0e+6
+      cell_compaction:
+        description: >-
+          How the LIGGGHTS triaxial cells (the calibration's and its check's) are pressed at
+          compaction_stress_pa. isotropic: from all sides. plate: from all sides to 4 kPa (at
+          most half of it), then along z alone with x and y held, as the plate presses the bin's bed (the
+          sides then carry K0 of the plate's stress, about 0.42 on the paper's soil). Either
+          way then unloaded from all sides to the test's stress. This soil's strength follows
+          the path: on the paper's soil, plate-pressed cells loaded along z read a third of the
+          isotropic cells' cohesion (docs/physics.md).
+        enum: [isotropic, plate]
+        default: plate
+      cell_loading_axis:
+        description: >-
+          The axis the LIGGGHTS triaxial cell is shortened along: z, the compaction's, or x,
+          across it, as the tool pushes the bed it travels through.
+        enum: [z, x]
+        default: x
       max_iterations:
         description: Rounds of the LIGGGHTS calibration (default calibration.max_iterations).
         type: integer
@@ -522,7 +539,8 @@ properties:
       The bin's soil in a triaxial cell (calibration/liggghts_triaxial.py): the calibrated
       LIGGGHTS soil tested the way the target was measured, in a periodic cell with the
       YADE triaxial's specimen size, confining pressures, strain rates and end strain,
-      compacted isotropically at liggghts_soil.compaction_stress_pa first. A check, not part
+      compacted at liggghts_soil.compaction_stress_pa first (on its cell_compaction's path,
+      loaded along its cell_loading_axis). A check, not part
       of the calibration: the report sets its c and phi beside the target's. On a soil its
       box calibrated, it says whether the box's c and phi hold in the target's test; on one
       the cell calibrated, it runs on seeds the calibration did not use.

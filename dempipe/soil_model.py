@@ -95,6 +95,8 @@ def liggghts_material(contact_cfg: dict, liggghts_soil: dict, micro: dict) -> di
         "plasticity_depth": micro["strength_scale"] * liggghts_soil["plasticity_depth"],
         "adhesion_stiffness_ratio": liggghts_soil["adhesion_stiffness_ratio"],
         "compaction_stress_pa": liggghts_soil["compaction_stress_pa"],
+        "cell_compaction": liggghts_soil["cell_compaction"],
+        "cell_loading_axis": liggghts_soil["cell_loading_axis"],
         "rolling_model": liggghts_soil["rolling_model"],
         "rolling_friction": micro.get("rolling_friction", liggghts_soil.get(
             "rolling_friction", contact_cfg["rolling_resistance"])),

@@ -64,3 +64,12 @@ def paper_yade_rounds() -> dict[str, dict]:
                    "peaks": peaks[["confining_pressure_pa", "seed", "peak_sigma1_pa"]]
                    .to_dict(orient="records")}
             for name, peaks in table.groupby("round", sort=False)}
+
+
+# Where the quick soil meets the target in the triaxial cell (friction 0.45, plasticity depth
+# 0.7 x the quick box's, EPSD rolling friction 0.8, pressed at 40 kPa from all sides, loaded
+# along z): three seeds at each of 10 and 40 kPa read c = 6926 Pa, phi = 32.52 deg (measured).
+QUICK_CELL_SOIL = {"calibration_test": "triaxial", "friction": 0.45,
+                   "plasticity_depth": 0.017002999999999997, "rolling_model": "epsd",
+                   "rolling_friction": 0.8, "compaction_stress_pa": 40000,
+                   "cell_compaction": "isotropic", "cell_loading_axis": "z"}

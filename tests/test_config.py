@@ -360,6 +360,11 @@ def test_a_cad_tool_has_no_geometry_to_sweep(raw):
      r"liggghts_soil\.rolling_model: value 'epsd2' is not allowed; allowed: one of 'cdt', 'epsd'"),
     ("liggghts_soil", {"rolling_friction": -0.1},
      r"liggghts_soil\.rolling_friction: value -0\.1 is not allowed"),
+    # the cell's paths are the deck's own vocabulary, never a line of it
+    ("liggghts_soil", {"cell_compaction": "uniaxial"},
+     r"liggghts_soil\.cell_compaction: value 'uniaxial' is not allowed; allowed: one of 'isotropic', 'plate'"),
+    ("liggghts_soil", {"cell_loading_axis": "y"},
+     r"liggghts_soil\.cell_loading_axis: value 'y' is not allowed; allowed: one of 'z', 'x'"),
 ])
 def test_liggghts_soil_the_engine_would_refuse_fails_at_validation(raw, section, changes, message):
     raw[section].update(changes)

@@ -29,7 +29,7 @@ from meshes.tool import make_sweep, place_tool
 from soil_bin.bed import settle_bed, write_soil_material
 from soil_bin.contexts import pass_context
 from soil_bin.packing import read_dump
-from tests.conftest import ROOT
+from tests.conftest import QUICK_CELL_SOIL, ROOT
 
 pytestmark = pytest.mark.engine
 
@@ -425,6 +425,27 @@ def test_liggghts_triaxial_cell_holds_sigma3_and_its_cohesive_soil_outlasts_its_
     assert 0.30 < cohesive["porosity_consolidated"] < 0.45
     # the same compacted specimen without adhesion is weaker
     assert cohesive["peak_sigma1_pa"] > 1.3 * loose["peak_sigma1_pa"]
+
+
+def test_a_cell_pressed_as_the_plate_presses_the_bed_carries_k0_on_its_sides_and_loads_across(tmp_path, quick):
+    # Pressed along z alone with x and y held, a frictional soil's sides carry K0 of the
+    # plate's stress, under 1 (Jaky: 1 - sin phi, 0.47 at 32 deg); pressed from all sides
+    # they would carry all of it. The paper's soil read 0.42-0.43 (1200 spheres, 4 -> 40 kPa);
+    # this 150-sphere cell of the quick cell soil, 4 -> 20 kPa, 0.83; the quick box's soil at
+    # sliding friction 0.03, 0.91 (measured). Loaded along x, x is the axis that shortens to
+    # the end strain while y and z hold sigma3.
+    pressure = quick["triaxial"]["confining_pressures_pa"][0]
+    soil = {key: QUICK_CELL_SOIL[key] for key in ("friction", "rolling_model", "rolling_friction")}
+    run, curve = liggghts_triaxial(tmp_path / "plate", quick,
+                                   quick["liggghts_soil"]["adhesion_stiffness_ratio"], pressure,
+                                   cell_compaction="plate", cell_loading_axis="x", **soil)
+    k0 = read_json(tmp_path / "plate" / "provenance.json")["reported"]["compaction_lateral_ratio"]
+    print(f"K0 {k0:.3f}; peak sigma1 {run['peak_sigma1_pa']:.0f} Pa, sigma3 "
+          f"{curve.sigma3_pa.median():.0f} Pa (median)")
+    assert 0.2 < k0 < 0.95
+    assert run["max_axial_strain"] >= 0.98 * quick["triaxial"]["max_axial_strain"]
+    assert curve.sigma3_pa.median() == pytest.approx(pressure, rel=0.05)
+    assert run["peak_sigma1_pa"] > 1.5 * pressure
 
 
 def test_epsd_rolling_springs_make_the_soil_stronger_in_the_cell_than_cdt_torques(tmp_path, quick):

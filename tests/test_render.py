@@ -181,6 +181,26 @@ def test_liggghts_triaxial_cell_loads_to_the_end_strain_at_the_yade_cells_rate(q
     assert context["compact"] == int(quick["liggghts_soil"]["compaction_stress_pa"] > pressure)
 
 
+@pytest.mark.parametrize("pressure", [1000.0, 40000.0])
+def test_a_plate_pressed_cell_presses_z_alone_and_loads_across_it(quick, pressure):
+    soil_cfg = {**quick["liggghts_soil"], "cell_compaction": "plate", "cell_loading_axis": "x"}
+    model = liggghts_material(quick["contact"], soil_cfg, initial_micro(soil_cfg))
+    context = liggghts_triaxial_context(quick["seed"], quick["particles"], quick["contact"],
+                                        model, quick["triaxial"], quick["fill"], pressure)
+    deck = render("liggghts/triaxial.in.j2", context)
+    rate = -context["strain_rate"]
+    # loaded along x, the other two held at sigma3
+    assert "variable        sigma1 equal c_stress[1]\n" in deck
+    assert "variable        sigma3 equal 0.5*(c_stress[2]+c_stress[3])\n" in deck
+    assert f"variable        rate1 equal {rate!r}\n" in deck
+    assert "variable        axial_strain equal (v_l0-lx)/v_l0\n" in deck
+    # x and y held while the plate's stress is reached along z, unless the test's own
+    # stress is above the compaction's (then there is nothing to press)
+    plate = ("variable        e1 equal 0.0\nvariable        e2 equal 0.0\n"
+             "variable        error equal abs(c_stress[3]-v_target)/v_target\n")
+    assert (plate in deck) == (pressure < soil_cfg["compaction_stress_pa"])
+
+
 def test_liggghts_cell_runs_at_its_own_step_where_given(quick):
     triaxial = {**quick["triaxial"], "liggghts_timestep_safety": 0.14}
     context = liggghts_triaxial_context(quick["seed"], quick["particles"], quick["contact"],

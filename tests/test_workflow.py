@@ -16,7 +16,7 @@ from calibration.peaks import fit_peaks
 from calibration.targets import resolve_target
 from dempipe.config import load_config, validate_config
 from dempipe.render import sha256_text
-from tests.conftest import ROOT, snakemake
+from tests.conftest import QUICK_CELL_SOIL, ROOT, snakemake
 
 # a calibration's folder in the dry run's listing
 CALIBRATION = "results/calibrations/{engine}/[0-9a-f]{{12}}"
@@ -308,14 +308,6 @@ def test_sweeping_the_tool_friction_reruns_only_the_passes_and_changes_the_draft
     summary = json.loads((results / "summary.json").read_text())
     assert {p["tool_friction"] for p in summary["passes"]} == {0.6, 0.05}
     assert (results / summary["figures"]["fig15_draft_sweep"]).stat().st_size > 10_000
-
-
-# Where the quick soil meets the target in the triaxial cell (friction 0.45, plasticity depth
-# 0.7 x the quick box's, EPSD rolling friction 0.8, pressed at 40 kPa): three seeds at each
-# of 10 and 40 kPa read c = 6926 Pa, phi = 32.52 deg (measured).
-QUICK_CELL_SOIL = {"calibration_test": "triaxial", "friction": 0.45,
-                   "plasticity_depth": 0.017002999999999997, "rolling_model": "epsd",
-                   "rolling_friction": 0.8, "compaction_stress_pa": 40000}
 
 
 @pytest.mark.engine
