@@ -193,21 +193,51 @@ def quasi_static_words(quasi_static: dict) -> str:
     return "Loading rate: " + "; ".join(parts) + "."
 
 
-# how each LIGGGHTS calibration test presses its specimens at the compaction stress
-PRESSED = {"shear_box": "its calibration's box specimens by their lid, along one axis too, "
-                        "the triaxial check's cells from all sides",
-           "triaxial": "its calibration's and check's cells from all sides"}
-COMPACTION_PATH_NOTE = (
-    " This soil's strength follows the path: on the paper config's soil, cells pressed along "
-    "one axis as the plate presses the bed read a third of the cohesion of cells pressed from "
-    "all sides (c = 2360 +- 483 Pa against 6944 +- 593 Pa; docs/physics.md, \"The cell "
-    "compacted as the bed is\"), so the bed is not shown to hold the calibrated soil.")
+# how the LIGGGHTS triaxial cells are pressed at the compaction stress
+# (liggghts_soil.cell_compaction) and loaded (cell_loading_axis)
+CELLS_PRESSED = {"isotropic": "from all sides",
+                 "plate": "along one axis as the plate presses the bed, after 4 kPa (at most "
+                          "half the stress) from all sides"}
+CELLS_LOADED = {"z": "along the axis they were pressed along",
+                "x": "across the axis they were pressed along, as the tool pushes the bed"}
+COMPACTION_PATH_NOTE = {
+    "isotropic": (
+        " This soil's strength follows the path: on the paper config's soil, cells pressed along "
+        "one axis as the plate presses the bed and loaded along it read a third of the cohesion "
+        "of cells pressed from all sides, and loaded across it, as the tool pushes the bed, two "
+        "thirds (c = 2360 +- 483 and 4555 +- 308 Pa against 6944 +- 593 Pa; docs/physics.md, "
+        "\"The cell compacted as the bed is\"), so the bed is not shown to hold the calibrated "
+        "soil."),
+    "plate": (
+        " The cells follow the bed's path, where this soil's strength depends on it "
+        "(docs/physics.md, \"The cell compacted as the bed is\"). They leave out that the bed "
+        "lies under its own weight before the plate comes, and the packings differ as above."),
+}
 
 
-def bed_words(soil_bin: dict, cell_porosity: list[float], test: str) -> str:
+def _cell_path_words(soil: dict, lateral_ratio: list[float] | None) -> str:
+    """How the cells were pressed and loaded, and what their sides carried at compaction."""
+    k0 = (f" (their sides then at K0 = {lateral_ratio[0]:.2f}-{lateral_ratio[1]:.2f} of its "
+          f"stress)" if lateral_ratio else "")
+    return (f"; pressed {CELLS_PRESSED[soil['cell_compaction']]}{k0}, loaded "
+            f"{CELLS_LOADED[soil['cell_loading_axis']]}")
+
+
+def pressed_words(test: str, compaction: str) -> str:
+    """How the LIGGGHTS calibration's specimens (``test``) and the cells were pressed."""
+    cells = CELLS_PRESSED[compaction]
+    if test == "shear_box":
+        return (f"its calibration's box specimens by their lid, along one axis too, the "
+                f"triaxial check's cells {cells}")
+    return f"its calibration's and check's cells {cells}"
+
+
+def bed_words(soil_bin: dict, cell_porosity: list[float], test: str, soil: dict) -> str:
     """Where the bed's figures are measured, its packing beside the cells' the bin's soil was
-    checked in, and how each was pressed (``test``: the LIGGGHTS calibration's)."""
+    checked in, and how each was pressed (``test``: the LIGGGHTS calibration's; ``soil``: its
+    ``liggghts_soil``)."""
     low, high = cell_porosity
+    compaction = soil["cell_compaction"]
     return (f"Bulk density, packing fraction and porosity are the bed's interior's: one largest "
             f"diameter clear of its floor, its surface and every side wall, where a core sampler "
             f"would go (the density correction brings this to the target). Across the whole bin "
@@ -215,7 +245,8 @@ def bed_words(soil_bin: dict, cell_porosity: list[float], test: str) -> str:
             f"looser layer the spheres pack against a flat wall. The bin's soil in its "
             f"triaxial cells consolidated to porosity {low:.3f}-{high:.3f}; this bed's interior "
             f"holds {soil_bin['porosity']:.3f}. At the compaction stress the bed was pressed by "
-            f"a plate, {PRESSED[test]}." + COMPACTION_PATH_NOTE)
+            f"a plate, {pressed_words(test, compaction)}; the cells were loaded "
+            f"{CELLS_LOADED[soil['cell_loading_axis']]}." + COMPACTION_PATH_NOTE[compaction])
 
 
 def _duration(seconds: float) -> str:
@@ -283,11 +314,13 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
          **{key: calibration["liggghts_triaxial"][key] for key in (
              "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg")},
          "note": "{}: fit through {} specimens' peak sigma1 (moving means over {:.0%} of the records), "
-                 "porosity {:.3f}-{:.3f} consolidated, {} of them still rising at the end".format(
+                 "porosity {:.3f}-{:.3f} consolidated, {} of them still rising at the end{}".format(
                      CHECK_WORDS[calibration["liggghts_test"]],
                      calibration["liggghts_triaxial"]["specimens"], STRENGTH_WINDOW["liggghts"],
                      *calibration["liggghts_triaxial"]["porosity_consolidated"],
-                     calibration["liggghts_triaxial"]["peaks_at_end"])},
+                     calibration["liggghts_triaxial"]["peaks_at_end"],
+                     _cell_path_words(calibration["liggghts_soil"],
+                                      calibration["liggghts_triaxial"]["compaction_lateral_ratio"]))},
         {"source": "YADE shear box (check)", "cohesion_pa": calibration["shear_box_cohesion_pa"],
          "cohesion_ci95_pa": calibration["shear_box_cohesion_ci95_pa"],
          "friction_angle_deg": calibration["shear_box_friction_angle_deg"],
@@ -343,7 +376,7 @@ def build_report(inputs: Mapping[str, str], *, captions: dict[str, str]) -> str:
         _section("Soil bin", _table(pd.DataFrame([summary["soil_bin"]])),
                  _note(bed_words(summary["soil_bin"],
                                  calibration["liggghts_triaxial"]["porosity_consolidated"],
-                                 calibration["liggghts_test"]))),
+                                 calibration["liggghts_test"], calibration["liggghts_soil"]))),
         _section("Draft grid", _note(DRAFT_NOTE), _table(pd.read_csv(inputs["drafts"]))),
         _section("Quadratic fit of draft over speed and rake", *fit_parts),
         _effects_section(read_json(inputs["effects"])),

@@ -164,7 +164,7 @@ def build_summary(inputs: Mapping[str, str], *, config_name: str, triaxial_bound
             # a check, not part of the calibration
             "liggghts_triaxial": {key: liggghts_triaxial[key] for key in (
                 "cohesion_pa", "cohesion_ci95_pa", "friction_angle_deg", "friction_angle_ci95_deg",
-                "specimens", "porosity_consolidated", "peaks_at_end")},
+                "specimens", "porosity_consolidated", "peaks_at_end", "compaction_lateral_ratio")},
             "test_agreement": virtual_test_agreement(material, liggghts, shear, liggghts_triaxial),
             # the bin's soil in the cell (its check, and its calibration's cells when it
             # calibrated there) against the YADE material at each confining pressure

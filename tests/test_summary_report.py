@@ -27,7 +27,8 @@ QUASI_STATIC = quasi_static(QUICK["particles"], QUICK["triaxial"], QUICK["shear_
 
 def material(engine: str, c: float, phi: float, converged: bool) -> dict:
     model = ({"normal_cohesion": 2.0e5, "friction": 0.31} if engine == "yade"
-             else {"friction": 0.42, "plasticity_depth": 0.05})
+             else {"friction": 0.42, "plasticity_depth": 0.05, "cell_compaction": "isotropic",
+                   "cell_loading_axis": "z"})
     return {"cohesion_pa": c, "friction_angle_deg": phi, "cohesion_ci95_pa": 900.0,
             "friction_angle_ci95_deg": 1.5, "interval_within_tolerance": False, "specimens": 6,
             "specimens_for_tolerance": 14, "cohesion_tolerance_pa": 706.5,
@@ -99,7 +100,7 @@ def run(tmp_path):
         "liggghts_triaxial_fit": write(out / "liggghts_triaxial/fit.json", {
             "cohesion_pa": 1720.0, "friction_angle_deg": 17.7, "cohesion_ci95_pa": 715.0,
             "friction_angle_ci95_deg": 3.9, "specimens": 9, "porosity_consolidated": [0.359, 0.372],
-            "peaks_at_end": 0,
+            "peaks_at_end": 0, "compaction_lateral_ratio": None,
             # synthetic: 3 % above YADE's mean at 10 kPa, 14 % below at 40 kPa
             "peaks": [{"confining_pressure_pa": stress, "seed": seed, "peak_sigma1_pa": peak}
                       for stress, peaks in ((10e3, (50.5e3, 51.5e3, 52.5e3)), (40e3, (120e3, 125e3, 130e3)))
@@ -251,6 +252,25 @@ def test_the_report_embeds_escapes_and_reads_numbers_plainly(run, tmp_path):
     assert "inertial number 0.0086 (limit 0.01" in box and "above the 0.001" in box
     # its higher pressures load at the same rate, so at lower inertial numbers
     assert "same inertial number" not in triaxial
+
+
+def test_cells_pressed_as_the_bed_is_say_so_with_their_sides_stress_in_the_report(run, tmp_path):
+    out, inputs = run
+    soil = json.loads(Path(inputs["liggghts_material"]).read_text())
+    soil["liggghts"].update(cell_compaction="plate", cell_loading_axis="x")
+    write(Path(inputs["liggghts_material"]), {**soil, "test": "triaxial"})
+    fit = json.loads(Path(inputs["liggghts_triaxial_fit"]).read_text())
+    write(Path(inputs["liggghts_triaxial_fit"]), {**fit, "compaction_lateral_ratio": [0.42, 0.43]})
+    page = report_page(out, inputs, tmp_path)
+    row = page[page.index("LIGGGHTS triaxial (check)"):]
+    row = row[:row.index("</tr>")]
+    assert "pressed along one axis as the plate presses the bed" in row
+    assert "sides then at K0 = 0.42-0.43 of its stress" in row
+    assert "loaded across the axis they were pressed along, as the tool pushes the bed" in row
+    note = page[page.index("Bulk density, packing fraction and porosity are the bed"):]
+    note = note[:note.index("</p>")]
+    assert "check&#39;s cells along one axis as the plate presses the bed" in note
+    assert "The cells follow the bed&#39;s path" in note and "not shown to hold" not in note
 
 
 def test_a_soil_calibrated_in_the_cell_is_named_by_its_test_in_the_report(run, tmp_path):
