@@ -57,6 +57,11 @@ def fill_context(seed: int, particles: dict, contact_cfg: dict, model: dict, soi
 
 
 PLATE_SPEED = 1.0  # m/s, the compaction plate's speed in contact
+# The bed is compacted once the plate's force is this close to its target, the bed at rest:
+# the triaxial cells' tolerance. At 0.1 the paper's eight plates stopped at 36.0-37.0 kPa of
+# 40, still sinking 0.5 mm a check; at 0.02 its seed-1 bed reached 39.3 kPa in 20 s more
+# (measured, docs/physics.md).
+PLATE_TOLERANCE = 0.02
 
 
 def _compaction_plate(particles: dict, model: dict, bin_cfg: dict, dt: float) -> dict:
@@ -77,6 +82,7 @@ def _compaction_plate(particles: dict, model: dict, bin_cfg: dict, dt: float) ->
         "plate_area": area,
         "plate_force": stress * area,
         "plate_target": -stress * area,
+        "plate_tolerance": PLATE_TOLERANCE,
         # well under the servo's limit of skin / (2 dt)
         "plate_max_speed": min(0.5, 0.02 * r_min / dt),
         # In contact the servo moves at ratio * r_min / dt (a tenth of it near the target):

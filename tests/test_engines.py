@@ -67,6 +67,14 @@ def test_density_correction_brings_the_bed_to_the_target_bulk_density(settled_be
     assert abs(before["bulk_density_error"]) > abs(after["bulk_density_error"])
 
 
+def test_the_plate_compacts_the_bed_at_the_compaction_stress(settled_bed, quick):
+    _, record, _ = settled_bed
+    # the plate's own force over its area when the bed came to rest under it
+    stress = quick["liggghts_soil"]["compaction_stress_pa"]
+    assert record["reported"]["compacted"] == 1
+    assert record["reported"]["compaction_stress_pa"] == pytest.approx(stress, rel=0.02)
+
+
 def test_bed_settles_to_a_random_packing(settled_bed, quick):
     folder, record, summary = settled_bed
     assert record["reported"]["settled"] == 1
