@@ -83,6 +83,7 @@ def _compaction_plate(particles: dict, model: dict, bin_cfg: dict, dt: float) ->
         "plate_force": stress * area,
         "plate_target": -stress * area,
         "plate_tolerance": PLATE_TOLERANCE,
+        "soil_depth": bin_cfg["soil_depth_m"],
         # well under the servo's limit of skin / (2 dt)
         "plate_max_speed": min(0.5, 0.02 * r_min / dt),
         # In contact the servo moves at ratio * r_min / dt (a tenth of it near the target):

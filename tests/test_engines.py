@@ -107,6 +107,23 @@ def test_bed_lies_inside_the_bin_and_below_its_insertion_height(settled_bed, qui
     assert list(profile.columns) == ["z_m", "solid_fraction"]
 
 
+def test_a_fill_with_more_solid_than_the_bin_holds_is_levelled_at_its_depth(tmp_path, quick):
+    # a denser target puts in solid for 0.64 of the depth; this soil settles to about 0.6
+    soil = {**quick["soil"], "bulk_density_kg_m3": 2000.0}
+    write_soil_material(tmp_path / "material.json", liggghts_material(
+        quick["contact"], quick["liggghts_soil"], initial_micro(quick["liggghts_soil"])))
+    fill = settle_bed(tmp_path, material_path=tmp_path / "material.json", seed=quick["seed"],
+                      particles=quick["particles"], contact=quick["contact"], soil=soil,
+                      bin_cfg=quick["bin"], fill=quick["fill"], time_limit_s=300)["fill"]
+    frame = read_dump(fill["folder"] / "particles.txt")
+    # no sphere's centre above the depth but for the few mm the bed swells by as its
+    # overburden goes, and its surface there to the same few mm
+    depth, r_min = quick["bin"]["soil_depth_m"], quick["particles"]["radius_min_m"]
+    print(f"surface {fill['packing']['surface_height_m']:.4f} m, highest centre {frame.z.max():.4f} m")
+    assert frame.z.max() < depth + 0.5 * r_min
+    assert fill["packing"]["surface_height_m"] == pytest.approx(depth, abs=0.5 * r_min)
+
+
 def test_time_step_is_a_small_fraction_of_the_contact_times(settled_bed):
     _, record, _ = settled_bed
     assert 0 < record["reported"]["timestep_rayleigh_fraction"] < 0.2

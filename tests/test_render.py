@@ -30,7 +30,7 @@ LIGGGHTS_COMMANDS = {
     "atom_style", "atom_modify", "boundary", "newton", "communicate", "units", "processors",
     "region", "create_box", "neighbor", "neigh_modify", "fix", "pair_style", "pair_coeff",
     "timestep", "variable", "thermo_style", "thermo", "thermo_modify", "label", "run", "if",
-    "next", "jump", "unfix", "dump", "undump", "write_restart", "print",
+    "next", "jump", "unfix", "dump", "undump", "write_restart", "print", "delete_atoms",
 }
 
 
