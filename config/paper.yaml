@@ -186,7 +186,9 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # along x, as the tool pushes the bed, c = 4555 +- 308 Pa, phi = 34.53 +- 0.92 deg, against
   # 6944 +- 593 Pa, 32.64 +- 1.64 deg (measured, docs/physics.md). So the bed is not shown to
   # hold the calibrated soil; recalibrating on the bed's path (cell_compaction: plate,
-  # cell_loading_axis: x, the defaults) is the next step.
+  # cell_loading_axis: x, the defaults) is the next step. On that path the loop's levers do
+  # not reach the target at 40 kPa: 0.7, 1 and 1.5 times this plasticity depth read c = 4290,
+  # 4555 and 3353 Pa, rolling friction 0.42 left phi at 34.7 deg (measured, docs/physics.md).
   compaction_stress_pa: 40000
   cell_compaction: isotropic
   cell_loading_axis: z
