@@ -184,6 +184,7 @@ def tabulate_liggghts_cells(runs, table_path) -> pd.DataFrame:
 
 
 def _range(values) -> list[float] | None:
+    """[min, max] of a column, or None for none."""
     return [float(values.min()), float(values.max())] if len(values) else None
 
 
@@ -194,8 +195,7 @@ def tabulate_liggghts_triaxial(runs, table_path, fit_path) -> dict:
     table = tabulate_liggghts_cells(runs, table_path)
     fit = {**fit_peaks(table, "triaxial").as_dict(),
            "specimens": len(table),
-           "porosity_consolidated": [float(table.porosity_consolidated.min()),
-                                     float(table.porosity_consolidated.max())],
+           "porosity_consolidated": _range(table.porosity_consolidated),
            "peaks_at_end": int(table.peak_at_end.sum()),
            "compaction_lateral_ratio": _range(table.compaction_lateral_ratio.dropna()),
            "peaks": table[["confining_pressure_pa", "seed", "peak_sigma1_pa"]].to_dict(orient="records")}

@@ -34,15 +34,19 @@ from tests.conftest import QUICK_CELL_SOIL, ROOT
 pytestmark = pytest.mark.engine
 
 
-@pytest.fixture(scope="module")
-def bed_steps(tmp_path_factory, quick):
-    """A quick bed with the LIGGGHTS soil the calibration starts from: fill, then corrected."""
-    folder = tmp_path_factory.mktemp("bed")
+def quick_bed(folder, quick, soil):
+    """A quick bed of ``soil`` with the LIGGGHTS soil the calibration starts from: fill, then
+    corrected (``soil_bin.bed.settle_bed``'s steps)."""
     write_soil_material(folder / "material.json", liggghts_material(
         quick["contact"], quick["liggghts_soil"], initial_micro(quick["liggghts_soil"])))
     return settle_bed(folder, material_path=folder / "material.json", seed=quick["seed"],
-                      particles=quick["particles"], contact=quick["contact"], soil=quick["soil"],
+                      particles=quick["particles"], contact=quick["contact"], soil=soil,
                       bin_cfg=quick["bin"], fill=quick["fill"], time_limit_s=300)
+
+
+@pytest.fixture(scope="module")
+def bed_steps(tmp_path_factory, quick):
+    return quick_bed(tmp_path_factory.mktemp("bed"), quick, quick["soil"])
 
 
 @pytest.fixture(scope="module")
@@ -109,12 +113,7 @@ def test_bed_lies_inside_the_bin_and_below_its_insertion_height(settled_bed, qui
 
 def test_a_fill_with_more_solid_than_the_bin_holds_is_levelled_at_its_depth(tmp_path, quick):
     # a denser target puts in solid for 0.64 of the depth; this soil settles to about 0.6
-    soil = {**quick["soil"], "bulk_density_kg_m3": 2000.0}
-    write_soil_material(tmp_path / "material.json", liggghts_material(
-        quick["contact"], quick["liggghts_soil"], initial_micro(quick["liggghts_soil"])))
-    fill = settle_bed(tmp_path, material_path=tmp_path / "material.json", seed=quick["seed"],
-                      particles=quick["particles"], contact=quick["contact"], soil=soil,
-                      bin_cfg=quick["bin"], fill=quick["fill"], time_limit_s=300)["fill"]
+    fill = quick_bed(tmp_path, quick, {**quick["soil"], "bulk_density_kg_m3": 2000.0})["fill"]
     frame = read_dump(fill["folder"] / "particles.txt")
     # no sphere's centre above the depth but for the few mm the bed swells by as its
     # overburden goes, and its surface there to the same few mm
