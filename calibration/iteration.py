@@ -73,7 +73,8 @@ def _parameter_columns(engine: str, micro: dict, sections: dict) -> dict:
         return {"bond_normal_strength_pa": bond["normal_strength_pa"],
                 "bond_shear_strength_pa": bond["shear_strength_pa"]}
     soil = model["liggghts"]
-    return {key: soil[key] for key in ("friction", "rolling_friction", "plasticity_depth")}
+    return {key: soil[key] for key in ("friction", "rolling_friction", "plasticity_depth",
+                                       "compaction_stress_pa")}
 
 
 def history_table(fits: list[dict], engine: str, test: str, sections: dict) -> pd.DataFrame:

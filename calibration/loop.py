@@ -10,7 +10,8 @@ factor k scaling the model's cohesion, which mostly sets c. mu is the sliding fr
 in the LIGGGHTS triaxial cell, where the config can name the rolling friction instead
 (liggghts_soil.calibrate_phi_with): there the rolling springs, not sliding, hold phi. In YADE k scales
 both bond strengths (their ratio stays the config's); in LIGGGHTS it scales the hysteresis
-model's plasticity depth, to which a compacted contact's pull-off is proportional. Measured
+model's plasticity depth, to which a compacted contact's pull-off is proportional, or the
+stress the soil is compacted at (liggghts_soil.calibrate_c_with). Measured
 on the YADE model, c grows roughly as a power of k (k 7 -> 75 took c from 0.5 to 22 kPa), so
 the search works on
     x = (mu, ln k),   y = (phi [deg], asinh(c / c_ref)),   c_ref = c_scale / 10,
@@ -34,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from calibration.peaks import change_between
+from dempipe.virtual_tests import calibration_test
 
 # dphi/dmu (deg per unit) the search starts from. Sliding friction: about 80 in the box
 # (measured on the YADE model). Rolling friction in the LIGGGHTS cell: 40 in 600-sphere cells
@@ -41,6 +43,10 @@ from calibration.peaks import change_between
 # 1.35 deg, with a plasticity depth x 1.05 that raises phi too; measured, docs/physics.md);
 # the smaller takes the larger first step, which MAX_STEP bounds.
 INITIAL_PHI_SLOPE = {"friction": 80.0, "rolling_friction": 20.0}
+# Where a test's slope is not the box's: sliding friction in the LIGGGHTS cell, on the bed's
+# path, 0.30 -> 0.45 raised phi by 3.6 deg (24 per unit; nine cells each, pressed at 80 kPa;
+# measured, docs/physics.md). The box's 80 would take a step a third of the one needed.
+TEST_PHI_SLOPE = {("liggghts_triaxial", "friction"): 24.0}
 MAX_STEP = np.array([0.15, math.log(5.0)])
 
 
@@ -61,6 +67,8 @@ class Settings:
     # a target below 5 kPa is matched within this many pascals, not within its fraction.
     cohesion_floor_pa: float = 500.0
     phi_parameter: str = "friction"
+    # dphi/dmu the search starts from (INITIAL_PHI_SLOPE of phi_parameter when not given)
+    phi_slope: float | None = None
 
     @classmethod
     def from_config(cls, config: dict, engine: str) -> "Settings":
@@ -69,16 +77,18 @@ class Settings:
         own = {"yade": calibration, "liggghts": config["liggghts_soil"]}[engine]
         scale = {"yade": "bond_strength_scale", "liggghts": "cohesion_scale"}[engine]
         phi_parameter = own.get("calibrate_phi_with", "friction")
+        test = calibration_test(config, engine)
         return cls(friction_angle_tolerance_deg=calibration["friction_angle_tolerance_deg"],
                    cohesion_tolerance_fraction=calibration["cohesion_tolerance_fraction"],
                    phi_parameter=phi_parameter,
+                   phi_slope=TEST_PHI_SLOPE.get((test, phi_parameter)),
                    phi_parameter_min=own[f"{phi_parameter}_min"],
                    phi_parameter_max=own[f"{phi_parameter}_max"],
                    strength_scale_min=own[f"{scale}_min"], strength_scale_max=own[f"{scale}_max"],
                    interval_required=calibration["converged_when"] == "interval")
 
     def initial_jacobian(self) -> np.ndarray:
-        return np.diag([INITIAL_PHI_SLOPE[self.phi_parameter], 1.0])
+        return np.diag([self.phi_slope or INITIAL_PHI_SLOPE[self.phi_parameter], 1.0])
 
     def cohesion_scale(self, target_cohesion: float) -> float:
         return max(target_cohesion, self.cohesion_floor_pa / self.cohesion_tolerance_fraction)

@@ -520,13 +520,24 @@ properties:
         maximum: 4
       calibrate_phi_with:
         description: >-
-          The coefficient the LIGGGHTS loop steps to set phi (the plasticity depth sets c).
+          The coefficient the LIGGGHTS loop steps to set phi (calibrate_c_with's sets c).
           friction: the sliding friction, the shear box's lever (about 80 deg per unit there).
           rolling_friction: the EPSD rolling friction, the triaxial cell's lever (about 20-40
           deg per unit of it there, against about 11 per unit of sliding friction; measured,
           docs/physics.md); it needs rolling_friction given, as the loop's start.
         enum: [friction, rolling_friction]
         default: friction
+      calibrate_c_with:
+        description: >-
+          What the LIGGGHTS loop's cohesion factor (bounded by cohesion_scale_min/max)
+          scales to set c. plasticity_depth: the contacts' plastic range, to which a
+          saturated contact's pull-off is proportional; in cells pressed from all sides c
+          follows it. compaction_stress_pa: the stress the bed and every specimen are pressed
+          at before use, as a soil bin is prepared; in cells pressed as the plate presses
+          the bed and loaded across it, c peaked near the paper soil's depth at about
+          4.6 kPa, where pressing at 80 kPa instead of 40 raised it to 8.1 kPa (docs/physics.md).
+        enum: [plasticity_depth, compaction_stress_pa]
+        default: plasticity_depth
       friction_min: {type: number, minimum: 0, maximum: 2, default: 0.001}
       friction_max: {type: number, minimum: 0, maximum: 2, default: 1.5}
       rolling_friction_min: {type: number, minimum: 0, maximum: 2, default: 0.01}

@@ -198,6 +198,7 @@ def _cross_checks(config: dict) -> list[str]:
                             "per stress")
     problems += _calibration_checks(config["calibration"], config["contact"])
     problems += _phi_parameter_checks(config["liggghts_soil"])
+    problems += _compaction_lever_checks(config["liggghts_soil"])
     problems += _liggghts_soil_checks(config["contact"])
     for key, path in config.get("measurements", {}).items():
         if not (REPOSITORY / path).is_file():
@@ -281,6 +282,25 @@ def _phi_parameter_checks(soil: dict) -> list[str]:
                 f"= [{soil[name + '_min']}, {soil[name + '_max']}]"]
     return _outside_bounds(f"liggghts_soil.{name}", soil[name], f"liggghts_soil.{name}",
                            soil[f"{name}_min"], soil[f"{name}_max"])
+
+
+def _compaction_lever_checks(soil: dict) -> list[str]:
+    """A loop that scales the compaction stress keeps it inside the stress's own bounds."""
+    if soil["calibrate_c_with"] != "compaction_stress_pa":
+        return []
+    bounds = load_schema()["properties"]["liggghts_soil"]["properties"]["compaction_stress_pa"]
+    stress, low, high = soil["compaction_stress_pa"], bounds["minimum"], bounds["maximum"]
+    lowest, highest = stress * soil["cohesion_scale_min"], stress * soil["cohesion_scale_max"]
+    why = (f"(liggghts_soil.calibrate_c_with is 'compaction_stress_pa', compaction_stress_pa "
+           f"= {stress}, and the stress's bounds are [{low:g}, {high:g}] Pa)")
+    problems = []
+    if lowest < low:
+        problems.append(f"liggghts_soil.cohesion_scale_min: value {soil['cohesion_scale_min']} "
+                        f"would press at {lowest:.6g} Pa {why}; allowed: >= {low / stress:.6g}")
+    if highest > high:
+        problems.append(f"liggghts_soil.cohesion_scale_max: value {soil['cohesion_scale_max']} "
+                        f"would press at {highest:.6g} Pa {why}; allowed: <= {high / stress:.6g}")
+    return problems
 
 
 def _outside_bounds(key: str, value: float, bounds: str, low: float, high: float) -> list[str]:

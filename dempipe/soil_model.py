@@ -89,12 +89,19 @@ def pull_off_context(particles: dict, contact_cfg: dict, model: dict, *, radius:
 def liggghts_material(contact_cfg: dict, liggghts_soil: dict, micro: dict) -> dict:
     """The LIGGGHTS soil for calibrated micro-parameters: the coefficient stepped for phi
     (friction or rolling friction; the other is the config's), and the cohesion scale as a
-    factor on the plasticity depth (a saturated contact's pull-off is proportional to it)."""
+    factor on what ``calibrate_c_with`` names: the plasticity depth (a saturated contact's
+    pull-off is proportional to it) or the compaction stress (the harder the bed and its
+    specimens are pressed, the more contacts reach that pull-off)."""
+    scaled = liggghts_soil["calibrate_c_with"]
+
+    def value(key: str) -> float:
+        return micro["strength_scale"] * liggghts_soil[key] if key == scaled else liggghts_soil[key]
+
     return {
         "friction": micro.get("friction", liggghts_soil["friction"]),
-        "plasticity_depth": micro["strength_scale"] * liggghts_soil["plasticity_depth"],
+        "plasticity_depth": value("plasticity_depth"),
         "adhesion_stiffness_ratio": liggghts_soil["adhesion_stiffness_ratio"],
-        "compaction_stress_pa": liggghts_soil["compaction_stress_pa"],
+        "compaction_stress_pa": value("compaction_stress_pa"),
         "cell_compaction": liggghts_soil["cell_compaction"],
         "cell_loading_axis": liggghts_soil["cell_loading_axis"],
         "rolling_model": liggghts_soil["rolling_model"],

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import pytest
 import yaml
@@ -289,6 +290,24 @@ def test_the_liggghts_loops_start_coefficient_is_given_and_inside_its_bounds(raw
     soil["calibrate_phi_with"] = "rolling"
     with pytest.raises(ConfigError, match=r"liggghts_soil\.calibrate_phi_with: value 'rolling'.*"
                                           r"friction.*rolling_friction"):
+        validate_config(raw)
+
+
+def test_a_liggghts_loop_stepping_the_compaction_keeps_it_inside_its_bounds(raw):
+    soil = raw["liggghts_soil"]
+    soil["calibrate_c_with"], soil["compaction_stress_pa"] = "compaction_stress_pa", 50000
+    # the default factors (1e-3 to 100) would press at 50 Pa to 5 MPa
+    with pytest.raises(ConfigError) as caught:
+        validate_config(raw)
+    assert re.search(r"liggghts_soil\.cohesion_scale_min: value 0\.001 would press at 50 Pa.*"
+                     r"allowed: >= 0\.002\b", str(caught.value))
+    assert re.search(r"liggghts_soil\.cohesion_scale_max: value 100 would press at 5e\+06 Pa.*"
+                     r"allowed: <= 20\b", str(caught.value))
+    soil["cohesion_scale_min"], soil["cohesion_scale_max"] = 0.5, 2.0
+    assert validate_config(raw)["liggghts_soil"]["calibrate_c_with"] == "compaction_stress_pa"
+    soil["calibrate_c_with"] = "compaction"
+    with pytest.raises(ConfigError, match=r"liggghts_soil\.calibrate_c_with: value 'compaction'.*"
+                                          r"plasticity_depth.*compaction_stress_pa"):
         validate_config(raw)
 
 

@@ -149,6 +149,24 @@ def test_a_loop_that_asks_for_the_interval_steps_on_from_an_estimate_within_tole
                for engine in ("yade", "liggghts"))
 
 
+def test_the_first_step_on_sliding_friction_in_the_liggghts_cell_is_sized_for_the_cell():
+    from dempipe.config import load_config
+    from tests.conftest import ROOT
+
+    config = load_config(ROOT / "config" / "quick.yaml")
+    config["liggghts_soil"].update(calibration_test="triaxial", calibrate_phi_with="friction")
+    target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
+    # phi 2 deg high, c on target (synthetic round)
+    first = {"friction": 0.45, "strength_scale": 1.0, "cohesion_pa": 7065.0,
+             "friction_angle_deg": 34.0}
+    in_cell = propose([first], target, Settings.from_config(config, "liggghts"))
+    assert in_cell["friction"] == pytest.approx(0.45 - 2.0 / 24.0)
+    # in the box (and in YADE) the box's slope
+    config["liggghts_soil"]["calibration_test"] = "shear_box"
+    in_box = propose([first], target, Settings.from_config(config, "liggghts"))
+    assert in_box["friction"] == pytest.approx(0.45 - 2.0 / 80.0)
+
+
 def test_best_prefers_converged_then_the_closest_on_both_axes():
     target = {"cohesion_pa": 7065.0, "friction_angle_deg": 32.0}
     converged_entry = {"friction_angle_deg": 32.9, "cohesion_pa": 7065 * 1.09}

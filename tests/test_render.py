@@ -266,6 +266,22 @@ def test_a_cell_calibrated_on_rolling_friction_carries_its_rolling_friction_and_
     assert f"coefficientPlasticityDepth peratomtypepair 2 {depth!r}" in deck
 
 
+def test_a_loop_stepping_the_compaction_presses_the_cells_and_the_bed_harder_at_the_same_depth(quick):
+    soil_cfg = {**quick["liggghts_soil"], "calibrate_c_with": "compaction_stress_pa",
+                "cell_compaction": "plate"}
+    stress = 1.5 * soil_cfg["compaction_stress_pa"]
+    model = liggghts_material(quick["contact"], soil_cfg, {"friction": 0.3, "strength_scale": 1.5})
+    cell = render("liggghts/triaxial.in.j2", liggghts_triaxial_context(
+        quick["seed"], quick["particles"], quick["contact"], model, quick["triaxial"],
+        quick["fill"], 1000.0))
+    assert f"variable        target equal {stress!r}\n" in cell
+    assert f"coefficientPlasticityDepth peratomtypepair 2 {soil_cfg['plasticity_depth']!r}" in cell
+    context = fill_context(quick["seed"], quick["particles"], quick["contact"], model,
+                           quick["soil"], quick["bin"], quick["fill"])
+    assert context["plate_target"] == pytest.approx(-stress * context["plate_area"], rel=1e-12)
+    assert f"target_val {context['plate_target']!r}" in render("liggghts/fill.in.j2", context)
+
+
 def test_both_engines_shear_the_same_box(quick):
     box = shear_box_geometry(quick["particles"], quick["shear_box"]["specimen_particles"])
     assert f"side = {box['side']!r}" in shear_box_script(quick, 10000.0)
