@@ -6,12 +6,13 @@ rule -> propose again. Every decision is a pure function of the history on disk,
 calibration resumes after a crash and reruns give the same sequence.
 
 Two micro-parameters are iterated: a friction coefficient mu, which mostly sets phi, and one
-factor k scaling the model's cohesion, which mostly sets c. mu is the sliding friction, except
-in the LIGGGHTS triaxial cell, where the config can name the rolling friction instead
-(liggghts_soil.calibrate_phi_with): there the rolling springs, not sliding, hold phi. In YADE k scales
-both bond strengths (their ratio stays the config's); in LIGGGHTS it scales the hysteresis
-model's plasticity depth, to which a compacted contact's pull-off is proportional, or the
-stress the soil is compacted at (liggghts_soil.calibrate_c_with). Measured
+factor k scaling the model's cohesion, which mostly sets c. mu is the sliding friction, or in
+the LIGGGHTS triaxial cell the rolling friction (liggghts_soil.calibrate_phi_with): in cells
+pressed from all sides the rolling springs, not sliding, hold phi. In YADE k scales both bond
+strengths (their ratio stays the config's); in LIGGGHTS it scales the hysteresis model's
+plasticity depth, to which a compacted contact's pull-off is proportional, or the stress the
+soil is compacted at (liggghts_soil.calibrate_c_with), which sets c in cells pressed as the
+plate presses the bed. Measured
 on the YADE model, c grows roughly as a power of k (k 7 -> 75 took c from 0.5 to 22 kPa), so
 the search works on
     x = (mu, ln k),   y = (phi [deg], asinh(c / c_ref)),   c_ref = c_scale / 10,

@@ -149,49 +149,47 @@ calibration:
   # 1644, 2190, 2023 Pa over 27 cells) and cost (280, 150, 97 s a cell: the 1 kPa cells load
   # slowest) this design was put at +- 0.91 deg for 8960 s; the 53 read c = 7392 +- 397 Pa,
   # phi = 31.35 +- 0.97 deg in 8792 s, both half-widths under the tolerance (measured,
-  # docs/physics.md)
+  # docs/physics.md). Those were cells pressed from all sides; on the bed's path 18 cells
+  # scattered as much or more (sd 1380-2010 Pa at 1 kPa, 2300-2860 at 10, at 60-65 kPa)
+  # and cost 184 s a cell, so these 53 may read phi to about +- 1.1 deg (an estimate)
   liggghts_specimens_per_stress: [20, 3, 30]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
-  # Calibrated in the target's own test, the periodic triaxial cell of the `triaxial` section
-  # (1200 spheres, 1/4/10 kPa, six seeds a stress). The box soil this config calibrated
-  # before (CDT rolling, friction 0.0567: c = 6793 +- 494 Pa, phi = 32.35 +- 2.89 deg in its
-  # 1600-sphere box) read c = 1720 +- 715 Pa, phi = 17.7 +- 3.9 deg in this cell: CDT holds
-  # no rolling moment at rest (docs/physics.md, "Calibrating in the cell, measured").
+  # Calibrated in the target's own test, the periodic triaxial cell of the `triaxial` section,
+  # on the bed's path. This soil's strength follows how it was pressed: cells pressed from
+  # all sides at 40 kPa and loaded along z, where this config calibrated it before (c = 7392
+  # +- 397 Pa, phi = 31.35 +- 0.97 deg through 53 cells), read c = 4555 +- 308 Pa, phi =
+  # 34.53 +- 0.92 deg pressed as the plate presses the bed and loaded along x, so the bed did
+  # not hold the calibrated soil. On that path the plasticity depth and the rolling friction
+  # do not reach the target (x 0.7-1.5 of this depth read c = 3353-4555 Pa; rolling friction
+  # 0.42 moved phi by +0.2 +- 1.6 deg), while the compaction stress sets c and the sliding
+  # friction phi: 80 kPa read c = 8113 +- 559 Pa at friction 0.45 (phi 34.03 +- 1.41 deg) and
+  # phi = 30.39 +- 1.95 deg at 0.30 (nine cells each); 18 cells at 65 kPa, friction 0.345 read
+  # c = 7786 +- 695 Pa, phi = 31.35 +- 1.89 deg, and at 60 kPa, 0.38 c = 6573 +- 744 Pa, phi
+  # = 33.71 +- 2.04 deg; here, 62 kPa and 0.36, where a plane through those points put the
+  # target, c = 7217 +- 379 Pa, phi = 32.14 +- 1.04 deg: the loop starts there (measured,
+  # docs/physics.md, "The compaction as the lever").
   calibration_test: triaxial
-  # EPSD holds rolling moments. In the cell rolling friction, not sliding friction, is the
-  # lever on phi (600-sphere probes: mu_r 0.6 -> 0.8 raised it by 8 deg, friction 0.2 -> 0.45
-  # by 2.7; docs/physics.md), so the loop steps it. From the soil the 600-sphere cells
-  # calibrated (mu_r 0.7, depth 0.02129) it converged in 1200-sphere cells in round 2 at
-  # mu_r 0.5631, depth 0.02335 (c = 7260 +- 1301 Pa, phi = 31.14 +- 3.66 deg); in 2400-sphere
-  # cells that soil read c = 6382 +- 802 Pa, phi = 33.63 +- 2.23 deg, and the loop converged in
-  # round 1 at mu_r 0.4814, depth x 1.1064: c = 7038 +- 659 Pa, phi = 32.55 +- 1.81 deg
-  # (measured, docs/physics.md). It starts there: the engine is deterministic, so round 0
-  # repeats 15 of that round's cells byte for byte (seeds 1-6 at 1 and 10 kPa, 1-3 at 4) and
-  # runs 38 more; through the 53 the soil reads c = 7392 +- 397 Pa, phi = 31.35 +- 0.97 deg,
-  # converged (the estimate within the tolerance, the intervals reaching just past it;
-  # measured).
-  calibrate_phi_with: rolling_friction
+  calibrate_phi_with: friction
+  calibrate_c_with: compaction_stress_pa
   rolling_model: epsd
   rolling_friction: 0.4813674387249719
-  friction: 0.45
+  friction: 0.36
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
   plasticity_depth: 0.025837832895812467
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
-  # unloaded before use. This soil's strength follows the path, and this config's soil was
-  # calibrated in cells pressed from all sides and loaded along z. Pressed as the plate
-  # presses the bed and loaded along z, the check's cells read c = 2360 +- 483 Pa; loaded
-  # along x, as the tool pushes the bed, c = 4555 +- 308 Pa, phi = 34.53 +- 0.92 deg, against
-  # 6944 +- 593 Pa, 32.64 +- 1.64 deg (measured, docs/physics.md). So the bed is not shown to
-  # hold the calibrated soil; recalibrating on the bed's path (cell_compaction: plate,
-  # cell_loading_axis: x, the defaults) is the next step. On that path the loop's levers do
-  # not reach the target at 40 kPa: 0.7, 1 and 1.5 times this plasticity depth read c = 4290,
-  # 4555 and 3353 Pa, rolling friction 0.42 left phi at 34.7 deg (measured, docs/physics.md).
-  compaction_stress_pa: 40000
-  cell_compaction: isotropic
-  cell_loading_axis: z
+  # unloaded before use, the cells as the plate presses the bed (along z, sides held) and
+  # loaded along x, as the tool pushes it: the soil is calibrated on the bed's own path.
+  compaction_stress_pa: 62000
+  cell_compaction: plate
+  cell_loading_axis: x
+  # the loop's c lever, x 0.5-2 of the compaction stress
+  cohesion_scale_min: 0.5
+  cohesion_scale_max: 2.0
+  friction_min: 0.1
+  friction_max: 0.8
   max_iterations: 4
 
 tool:                             # parametric duck-foot sweep (meshes/sweep.py); or give cad: {file: ...}

@@ -521,10 +521,13 @@ properties:
       calibrate_phi_with:
         description: >-
           The coefficient the LIGGGHTS loop steps to set phi (calibrate_c_with's sets c).
-          friction: the sliding friction, the shear box's lever (about 80 deg per unit there).
-          rolling_friction: the EPSD rolling friction, the triaxial cell's lever (about 20-40
-          deg per unit of it there, against about 11 per unit of sliding friction; measured,
-          docs/physics.md); it needs rolling_friction given, as the loop's start.
+          friction: the sliding friction, the shear box's lever (about 80 deg per unit there)
+          and the cell's on the bed's path (cell_compaction plate, loaded along x: 24 deg per
+          unit, where rolling friction 0.42 against 0.48 moved phi by +0.2 +- 1.6 deg).
+          rolling_friction: the EPSD rolling friction, the lever in cells pressed from all
+          sides (about 20-40 deg per unit of it there, against about 11 per unit of sliding
+          friction; measured, docs/physics.md); it needs rolling_friction given, as the
+          loop's start.
         enum: [friction, rolling_friction]
         default: friction
       calibrate_c_with:

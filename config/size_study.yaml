@@ -118,27 +118,29 @@ size_study:
   tests: [yade_triaxial, liggghts_triaxial]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
-  # As config/paper.yaml: calibrated in the periodic triaxial cell, stepping rolling friction.
+  # As config/paper.yaml: calibrated in the periodic triaxial cell on the bed's path, stepping
+  # the sliding friction and the compaction stress.
   calibration_test: triaxial
-  calibrate_phi_with: rolling_friction
+  calibrate_phi_with: friction
+  calibrate_c_with: compaction_stress_pa
   rolling_model: epsd
   rolling_friction: 0.4813674387249719
-  friction: 0.45
+  friction: 0.36
   # Plastic range of a contact as a fraction of 2 R*. A contact pressed past it holds a
   # pull-off of kc Kn / (kc + Kn) * plasticity_depth * 2 R*; one pressed less holds less.
   plasticity_depth: 0.025837832895812467
   adhesion_stiffness_ratio: 1.0   # kc / Kn
   # The bed (a plate on its surface) and each cell specimen are pressed at this stress and
-  # unloaded before use. This soil's strength follows the path, and the paper config's soil was
-  # calibrated in cells pressed from all sides and loaded along z. Pressed as the plate
-  # presses the bed and loaded along z, the check's cells read c = 2360 +- 483 Pa; loaded
-  # along x, as the tool pushes the bed, c = 4555 +- 308 Pa, phi = 34.53 +- 0.92 deg, against
-  # 6944 +- 593 Pa, 32.64 +- 1.64 deg (measured, docs/physics.md). So the bed is not shown to
-  # hold the calibrated soil; recalibrating on the bed's path (cell_compaction: plate,
-  # cell_loading_axis: x, the defaults) is the next step.
-  compaction_stress_pa: 40000
-  cell_compaction: isotropic
-  cell_loading_axis: z
+  # unloaded before use, the cells as the plate presses the bed (along z, sides held) and
+  # loaded along x, as the tool pushes it: the soil is calibrated on the bed's own path.
+  compaction_stress_pa: 62000
+  cell_compaction: plate
+  cell_loading_axis: x
+  # the loop's c lever, x 0.5-2 of the compaction stress
+  cohesion_scale_min: 0.5
+  cohesion_scale_max: 2.0
+  friction_min: 0.1
+  friction_max: 0.8
   max_iterations: 4
 
 tool:                             # parametric duck-foot sweep (meshes/sweep.py); or give cad: {file: ...}

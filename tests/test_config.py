@@ -297,6 +297,7 @@ def test_a_liggghts_loop_stepping_the_compaction_keeps_it_inside_its_bounds(raw)
     soil = raw["liggghts_soil"]
     soil["calibrate_c_with"], soil["compaction_stress_pa"] = "compaction_stress_pa", 50000
     # the default factors (1e-3 to 100) would press at 50 Pa to 5 MPa
+    soil["cohesion_scale_min"], soil["cohesion_scale_max"] = 0.001, 100
     with pytest.raises(ConfigError) as caught:
         validate_config(raw)
     assert re.search(r"liggghts_soil\.cohesion_scale_min: value 0\.001 would press at 50 Pa.*"
