@@ -606,3 +606,23 @@ def test_passes_reuse_one_settled_bed_and_record_the_force_at_1khz(passes, corre
         interval = record["parameters"]["output_every"] * record["parameters"]["timestep"]
         assert interval <= 1e-3 and np.allclose(np.diff(series.time_s), interval, rtol=1e-6)
         assert record["reported"]["timestep_hertz_fraction"] < 0.2
+
+
+def test_a_loop_stepping_the_compaction_makes_the_cell_denser_and_stronger(tmp_path, quick):
+    # The compaction lever (liggghts_soil.calibrate_c_with: compaction_stress_pa): the
+    # cohesion factor doubles the stress the plate-pressed cell is compacted at, so more of
+    # its contacts pass their plastic range and keep the pull-off. The paper's 2400-sphere
+    # cells, pressed at 80 kPa instead of 40, peaked 24-67 % higher (docs/physics.md).
+    pressure = quick["triaxial"]["confining_pressures_pa"][0]
+    soil = {key: QUICK_CELL_SOIL[key] for key in ("friction", "rolling_model", "rolling_friction")}
+    runs = {}
+    for scale in (1.0, 2.0):
+        runs[scale], _ = liggghts_triaxial(
+            tmp_path / f"x{scale:g}", quick, quick["liggghts_soil"]["adhesion_stiffness_ratio"],
+            pressure, {"friction": soil["friction"], "strength_scale": scale},
+            calibrate_c_with="compaction_stress_pa", cell_compaction="plate",
+            cell_loading_axis="x", **soil)
+    print({scale: (round(run["peak_sigma1_pa"]), round(run["porosity_consolidated"], 4))
+           for scale, run in runs.items()})
+    assert runs[2.0]["porosity_consolidated"] < runs[1.0]["porosity_consolidated"]
+    assert runs[2.0]["peak_sigma1_pa"] > 1.1 * runs[1.0]["peak_sigma1_pa"]
