@@ -151,7 +151,8 @@ calibration:
   # phi = 31.35 +- 0.97 deg in 8792 s, both half-widths under the tolerance (measured,
   # docs/physics.md). Those were cells pressed from all sides; on the bed's path 18 cells
   # scattered as much or more (sd 1380-2010 Pa at 1 kPa, 2300-2860 at 10, at 60-65 kPa)
-  # and cost 184 s a cell, so these 53 may read phi to about +- 1.1 deg (an estimate)
+  # and cost 184 s a cell; there the 53 read c = 7093 +- 287 Pa, phi = 32.86 +- 0.68 deg in
+  # 8265 s (measured, docs/physics.md, "The loop on the bed's path")
   liggghts_specimens_per_stress: [20, 3, 30]
 
 liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis + EPSD rolling springs
@@ -167,8 +168,9 @@ liggghts_soil:                    # the bin's soil in LIGGGHTS: hooke/hysteresis
   # phi = 30.39 +- 1.95 deg at 0.30 (nine cells each); 18 cells at 65 kPa, friction 0.345 read
   # c = 7786 +- 695 Pa, phi = 31.35 +- 1.89 deg, and at 60 kPa, 0.38 c = 6573 +- 744 Pa, phi
   # = 33.71 +- 2.04 deg; here, 62 kPa and 0.36, where a plane through those points put the
-  # target, c = 7217 +- 379 Pa, phi = 32.14 +- 1.04 deg: the loop starts there (measured,
-  # docs/physics.md, "The compaction as the lever").
+  # target, c = 7217 +- 379 Pa, phi = 32.14 +- 1.04 deg: the loop starts there, and its 53
+  # cells converged in round 0 on c = 7093 +- 287 Pa, phi = 32.86 +- 0.68 deg (measured,
+  # docs/physics.md, "The compaction as the lever", "The loop on the bed's path").
   calibration_test: triaxial
   calibrate_phi_with: friction
   calibrate_c_with: compaction_stress_pa
