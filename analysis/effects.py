@@ -22,6 +22,13 @@ series. Each factor gets its F-test and its marginal means (over the other facto
 beds) with their 95 % intervals, and a straight-line trend through those means with its
 interval and p-value (per degree of rake, per m/s of speed): one degree of freedom, so it
 finds a steady trend that the F-test over all the levels, spread over their five, may miss.
+
+That trend's interval holds for the beds that ran: its error assumes every bed answers the
+factor alike. Beds of one soil need not (their packings differ), and a bed x trend
+interaction hidden in the passes' scatter makes it too narrow for the soil's beds at large.
+So each trend also gets its interval with the beds taken as a sample of them: each bed's own
+trend through its level means, and a t interval on their spread (beds - 1 degrees of freedom;
+the beds' mean trend is the grid's, the design being balanced).
 """
 
 from __future__ import annotations
@@ -37,6 +44,15 @@ FACTORS = {"rake_effect": "rake_deg", "speed_effect": "speed_m_s"}
 POWER = 0.80
 
 
+def _mean_and_t(values: np.ndarray) -> tuple[float, float, int, float]:
+    """The mean of two or more values, its standard error, degrees of freedom and the
+    one-sample t-test's two-sided p-value against zero."""
+    from scipy import stats  # deferred: the workflow imports this module in every job
+    se = float(np.std(values, ddof=1)) / math.sqrt(len(values))
+    p = float(stats.ttest_1samp(values, 0.0).pvalue) if se > 0 else 0.0
+    return float(values.mean()), se, len(values) - 1, p
+
+
 def _paired(low: pd.DataFrame, high: pd.DataFrame) -> dict:
     """The effect high - low of two sets of passes, one pass per bed seed in each."""
     from scipy import stats  # deferred: the workflow imports this module in every job
@@ -44,10 +60,7 @@ def _paired(low: pd.DataFrame, high: pd.DataFrame) -> dict:
     differences = (both.draft_mean_n_high - both.draft_mean_n_low).to_numpy()
     beds = len(differences)
     if beds >= 2:
-        se = float(np.std(differences, ddof=1)) / math.sqrt(beds)
-        dof = beds - 1
-        effect = float(differences.mean())
-        p = float(stats.ttest_1samp(differences, 0.0).pvalue) if se > 0 else 0.0
+        effect, se, dof, p = _mean_and_t(differences)
         t975, t_power = stats.t.ppf(0.975, dof), stats.t.ppf(POWER, dof)
         method = f"paired differences on {beds} beds"
     else:
@@ -142,12 +155,16 @@ def _anova(passes: pd.DataFrame, at: dict) -> dict | None:
         centred = levels - levels.mean()
         slope = float(centred @ m / (centred @ centred))
         slope_se = math.sqrt(mse / per_level / (centred @ centred))
+        bed_means = rows.groupby(["seed", column]).draft_mean_n.mean().unstack(column)
+        bed_slopes = bed_means.to_numpy() @ centred / (centred @ centred)
         entry[name] = {"levels": levels.tolist(), "marginal_mean_n": m.tolist(),
                        "marginal_ci95_n": float(t975 * math.sqrt(mse / per_level)),
                        "f": f, "df_num": df_num, "df_denom": dof,
                        "p_value": float(stats.f.sf(f, df_num, dof)),
                        "trend_n_per_unit": slope, "trend_ci95_n_per_unit": float(t975 * slope_se),
-                       "trend_p_value": float(2 * stats.t.sf(abs(slope) / slope_se, dof))}
+                       "trend_p_value": float(2 * stats.t.sf(abs(slope) / slope_se, dof)),
+                       "bed_trends_n_per_unit": bed_slopes.tolist(),
+                       **_across_beds(bed_slopes)}
     if len(factors) == 2:
         interaction = condition_mean - sum(marginal.values()) + grand
         df_num = cells - 1 - sum(entry[name]["df_num"] for name in factors)
@@ -156,6 +173,15 @@ def _anova(passes: pd.DataFrame, at: dict) -> dict | None:
             entry["interaction"] = {"f": f, "df_num": df_num, "df_denom": dof,
                                     "p_value": float(stats.f.sf(f, df_num, dof))}
     return entry
+
+
+def _across_beds(bed_slopes: np.ndarray) -> dict:
+    """The trend with the beds taken as a sample of the soil's: the t interval and p-value of
+    the mean of the beds' own trends."""
+    from scipy import stats  # deferred: the workflow imports this module in every job
+    _, se, dof, p = _mean_and_t(bed_slopes)
+    return {"across_beds_trend_ci95_n_per_unit": float(stats.t.ppf(0.975, dof) * se),
+            "across_beds_trend_p_value": p, "across_beds_dof": dof}
 
 
 def anova_words(entry: dict) -> str:
@@ -170,10 +196,18 @@ def anova_words(entry: dict) -> str:
         if name not in entry:
             continue
         f = entry[name]
-        verdict = "changes" if min(f["p_value"], f["trend_p_value"]) < 0.05 else "is not shown to change"
+        if min(f["p_value"], f["trend_p_value"]) >= 0.05:
+            verdict = "is not shown to change the draft"
+        elif f["across_beds_trend_p_value"] < 0.05:
+            verdict = "changes the draft"
+        else:
+            verdict = "changes the draft on these beds, not resolved across the soil's beds"
         words.append(
-            f"{name} {verdict} the draft: its trend is {f['trend_n_per_unit']:+.3g} +- "
-            f"{f['trend_ci95_n_per_unit']:.3g} N per {unit} (p = {f['trend_p_value']:.2g}), "
+            f"{name} {verdict}: its trend is {f['trend_n_per_unit']:+.3g} +- "
+            f"{f['trend_ci95_n_per_unit']:.3g} N per {unit} (p = {f['trend_p_value']:.2g}) on "
+            f"these beds, +- {f['across_beds_trend_ci95_n_per_unit']:.3g} (p = "
+            f"{f['across_beds_trend_p_value']:.2g}) with the beds taken as a sample of the "
+            f"soil's (their own trends' spread, {f['across_beds_dof']} dof), "
             f"F({f['df_num']}, {f['df_denom']}) = {f['f']:.2f} over its levels (p = "
             f"{f['p_value']:.2g}); its mean draft goes from {f['marginal_mean_n'][0]:.0f} N at "
             f"{f['levels'][0]:g} to {f['marginal_mean_n'][-1]:.0f} N at {f['levels'][-1]:g} "

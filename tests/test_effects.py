@@ -194,3 +194,40 @@ def test_the_blocked_analysis_needs_complete_crossed_blocks():
     off = passes.iloc[[0, 30]].assign(speed_m_s=3.6)
     (entry,) = blocked_anova(pd.concat([passes, off]))
     assert not entry["fitted"] and "do not cross" in entry["reason"]
+
+
+def test_a_trend_the_beds_do_not_share_is_resolved_on_them_but_not_across_them():
+    import statsmodels.formula.api as smf
+    from analysis.effects import anova_words, blocked_anova
+
+    # synthetic: three beds whose own rake trends are -20, +10 and +40 N per deg (mean +10)
+    passes = _full_grid(0.0, [-500, 0, 500], noise_n=100, seed=3)
+    own = {1: -20.0, 2: 10.0, 3: 40.0}
+    passes["draft_mean_n"] += passes.seed.map(own) * passes.rake_deg
+    (entry,) = blocked_anova(passes)
+    rake = entry["rake"]
+    # each bed's trend is its own least-squares slope, speed held
+    for bed, trend in zip(sorted(own), rake["bed_trends_n_per_unit"]):
+        fit = smf.ols("draft_mean_n ~ C(speed_m_s) + rake_deg", passes[passes.seed == bed]).fit()
+        assert trend == pytest.approx(fit.params["rake_deg"], rel=1e-9)
+        assert trend == pytest.approx(own[bed], abs=5)
+    # on these beds the trend is resolved; across beds (2 dof) it is not, its interval wider
+    assert rake["trend_p_value"] < 0.05 < rake["across_beds_trend_p_value"]
+    assert rake["across_beds_dof"] == 2
+    assert rake["across_beds_trend_ci95_n_per_unit"] > 3 * rake["trend_ci95_n_per_unit"]
+    assert 10.0 == pytest.approx(rake["trend_n_per_unit"],
+                                 abs=rake["across_beds_trend_ci95_n_per_unit"])
+    assert "rake changes the draft on these beds, not resolved across" in anova_words(entry)
+
+
+def test_a_trend_every_bed_shares_is_resolved_across_them():
+    from analysis.effects import anova_words, blocked_anova
+
+    passes = _full_grid(4.0, [-500, 0, 500, 200, -300, 100], noise_n=100, seed=4)
+    (entry,) = blocked_anova(passes)
+    rake = entry["rake"]
+    assert np.mean(rake["bed_trends_n_per_unit"]) == pytest.approx(rake["trend_n_per_unit"], rel=1e-9)
+    assert rake["across_beds_trend_p_value"] < 0.05 and rake["across_beds_dof"] == 5
+    lower = rake["trend_n_per_unit"] - rake["across_beds_trend_ci95_n_per_unit"]
+    assert lower < 4.0 < rake["trend_n_per_unit"] + rake["across_beds_trend_ci95_n_per_unit"]
+    assert "rake changes the draft" in anova_words(entry)
