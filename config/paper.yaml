@@ -214,14 +214,18 @@ study:                            # Figs. 12-14: rake x speed at 20 cm; Fig. 11:
     rake_deg: 15
     speed_m_s: 3.6
     depth_m: 0.12
-    # five more beds for this pass alone: with the beds' density read in their interior
-    # (9b33add) its 95 % interval was 12.3 % of its mean on five beds (9.03 +- 1.11 kN) and
-    # 8.1 % on eight (9.47 +- 0.77 kN); each bed and its pass take about 105 s of engine time
-    # (measured)
+    # eight beds, two more than the grid's six, for this pass alone: with the beds' density
+    # read in their interior (9b33add) its 95 % interval was 12.3 % of its mean on five beds
+    # (9.03 +- 1.11 kN) and 8.1 % on eight (9.47 +- 0.77 kN); each bed and its pass take
+    # about 105 s of engine time (measured)
     replicates: 8
-  # three settled beds (packing seeds 1, 2, 3): every pass runs on each; rake angles are
-  # compared on the same bed (paired differences)
-  replicates: 3
+  # six settled beds (packing seeds 1-6): every pass runs on each; rake angles are compared
+  # on the same bed (paired differences, and the beds as blocks). Beds answer the rake
+  # differently: on the soil calibrated on the bed's path, beds 1-3 read +29.0 +- 17.2 N per
+  # deg as blocks but +29.0 +- 40.4 (p = 0.09) taken as a sample of the soil's beds (2 dof);
+  # beds 1-6 read +21.6 +- 16.5 that way (p = 0.02, 5 dof; measured, README). Each bed adds
+  # 30 passes, about 1300 s of engine time.
+  replicates: 6
 
 passes:
   output_interval_s: 1.0e-3       # 1 kHz force record

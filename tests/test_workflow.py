@@ -55,12 +55,13 @@ def test_paper_dry_run_is_the_default_and_plans_every_pressure_and_pass(tmp_path
     assert boxes == 3
     assert re.search(rf"^run_shear_box\s+{boxes * len(paper['shear_box']['normal_stresses_pa'])}$",
                      text, re.M)
-    # Figs. 12-14's grid (6 rake angles x 5 speeds at 20 cm) on three beds and Fig. 11's
+    # Figs. 12-14's grid (6 rake angles x 5 speeds at 20 cm) on six beds and Fig. 11's
     # validation pass on eight
-    assert re.search(r"^run_pass\s+98$", text, re.M) and re.search(r"^fill_bin\s+8$", text, re.M)
+    assert re.search(r"^run_pass\s+188$", text, re.M) and re.search(r"^fill_bin\s+8$", text, re.M)
     for seed in range(1, 9):
         assert f"results/paper/passes/rake_deg~15/speed_m_s~3.6/depth_m~0.12/seed~{seed}/force.txt" in text
-    assert "results/paper/passes/rake_deg~5/speed_m_s~2/depth_m~0.2/seed~4" not in text
+    assert "results/paper/passes/rake_deg~5/speed_m_s~2/depth_m~0.2/seed~6/force.txt" in text
+    assert "results/paper/passes/rake_deg~5/speed_m_s~2/depth_m~0.2/seed~7" not in text
     assert "results/paper/report.html" in text
     # a finished round's bookkeeping goes before the next engine run: it unlocks a round
     priority = job_priorities(text)
