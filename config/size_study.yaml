@@ -8,6 +8,9 @@
 # and -0.35 +- 2.49 deg (YADE triaxial); 108 runs, 17298 s of engine time. The LIGGGHTS cell
 # at 1200, 2400 and 4800 spheres on the 1200-sphere cells' soil (one-off at 293ffe0, tests:
 # [liggghts_triaxial]): 2400 -> 4800 moved c by -417 +- 939 Pa and phi by -0.44 +- 2.63 deg.
+# On the soil calibrated on the bed's path (at 3c8391b, tests: [liggghts_triaxial], 54 cells,
+# 12938 s of engine time): 1200 -> 2400 moved c by -937 +- 854 Pa and phi by +1.84 +- 2.33
+# deg, 2400 -> 4800 by -283 +- 577 Pa and +0.47 +- 1.58 deg.
 # Results land in results/size_study/; `make size-study` runs the size study alone.
 # SI units; see config/schema.yaml for every key's meaning and bounds.
 seed: 1
